@@ -1,0 +1,53 @@
+cmake_minimum_required(VERSION 3.25)
+project(impulse VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+option(IMPULSE_NATIVE "Optimise for the build machine's CPU (-march=native); binaries are then not portable" OFF)
+
+# Every dependency comes from a Debian 12 package (tools/install-deps.sh).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(VTK 9 REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(GTest REQUIRED)
+
+add_library(impulse_warnings INTERFACE)
+target_compile_options(impulse_warnings INTERFACE -Wall -Wextra -Wpedantic)
+if(IMPULSE_NATIVE)
+  target_compile_options(impulse_warnings INTERFACE -march=native)
+endif()
+
+add_library(impulse
+  src/errors.cpp
+  src/simulation.cpp
+  src/scene/json_reader.cpp
+  src/scene/load_scene.cpp
+  src/scene/geometry.cpp
+  src/output/vtk_writer.cpp
+  src/output/progress.cpp
+  src/output/diagnostics_csv.cpp
+  src/run.cpp
+  src/diagnostics/conservation.cpp
+)
+target_include_directories(impulse PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(impulse
+  PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json
+  PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::IOXML impulse_warnings)
+
+add_executable(impulse_cli src/cli/main.cpp)
+set_target_properties(impulse_cli PROPERTIES OUTPUT_NAME impulse)
+target_link_libraries(impulse_cli PRIVATE impulse CLI11::CLI11 impulse_warnings)
+
+include(CTest)
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,82 @@
+#pragma once
+// The pair pass of WCSPH: density rate (continuity, paper eq. 6) and acceleration (momentum,
+// paper eq. 5: pressure, viscosity, gravity) of every particle, in one sweep over the
+// neighbour list so each pair's kernel gradient is computed once.
+//
+// Gather form: particle a sums over its neighbours b and writes only its own entries, so the
+// pass needs no atomics and gives the same bits for any thread count. Pair terms are
+// antisymmetric in a and b, so total linear momentum is conserved to round-off.
+//
+// Dynamic boundary particles (Crespo et al. 2007; ERRATA item 7) take part as neighbours
+// like fluid; their own density rate sums over fluid neighbours only (a fixed wall has no
+// relative velocity with another wall) and they get no acceleration.
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <span>
+
+#include "impulse/kernels.hpp"
+#include "impulse/fluid/pair.hpp"
+#include "impulse/neighbours/neighbour_list.hpp"
+#include "impulse/particles.hpp"
+
+namespace impulse::fluid {
+
+template <int Dim>
+struct RatesInput {
+  std::span<const Vec<Dim>> position;
+  std::span<const Vec<Dim>> velocity;
+  std::span<const double> density;
+  std::span<const double> pressure;
+  std::span<const double> sound_speed;
+  std::span<const double> mass;
+  std::span<const Kind> kind;
+};
+
+template <int Dim>
+struct RatesOutput {
+  std::span<double> density_rate;      // kg/m^3/s
+  std::span<Vec<Dim>> acceleration;    // m/s^2
+  std::span<double> viscous_signal;    // max_b |h v_ab.r_ab / (r_ab^2 + 0.01h^2)|, m/s (time step)
+};
+
+template <int Dim, class Kernel, class Viscosity>
+void continuity_and_momentum(const Kernel& kernel, const Viscosity& viscosity,
+                             const NeighbourList<Dim>& neighbours, const RatesInput<Dim>& in,
+                             const Vec<Dim>& gravity, const RatesOutput<Dim>& out) {
+  const double support2 = kernel.support_radius() * kernel.support_radius();
+  const double h = kernel.h;
+  const double eta2 = 0.01 * h * h;
+  const auto n = static_cast<std::int64_t>(in.position.size());
+#pragma omp parallel for schedule(static)
+  for (std::int64_t a = 0; a < n; ++a) {
+    const bool fluid_a = in.kind[a] == Kind::fluid;
+    const Vec<Dim> x_a = in.position[a];
+    const Vec<Dim> v_a = in.velocity[a];
+    const double rho_a = in.density[a];
+    const double p_over_rho2_a = in.pressure[a] / (rho_a * rho_a);
+    double density_rate = 0.0;
+    Vec<Dim> acceleration = Vec<Dim>::Zero();
+    double signal = 0.0;
+    for (std::uint32_t b : neighbours.of(static_cast<std::size_t>(a))) {
+      if (!fluid_a && in.kind[b] != Kind::fluid) continue;
+      const Vec<Dim> r_ab = x_a - in.position[b];
+      const double r2 = r_ab.squaredNorm();
+      if (r2 >= support2) continue;
+      const double r = std::sqrt(r2);
+      Pair<Dim> pair{r_ab, v_a - in.velocity[b], kernel_gradient<Dim>(kernel, r_ab, r), r2,
+                     rho_a, in.density[b], in.sound_speed[a], in.sound_speed[b], in.mass[b]};
+      density_rate += pair.mass_b * pair.v_ab.dot(pair.grad_w);  // eq. (6)
+      if (!fluid_a) continue;
+      const double p_over_rho2_b = in.pressure[b] / (pair.density_b * pair.density_b);
+      acceleration -= pair.mass_b * (p_over_rho2_a + p_over_rho2_b) * pair.grad_w;  // eq. (5)
+      acceleration += viscosity.acceleration(pair);
+      signal = std::max(signal, std::abs(h * pair.v_ab.dot(r_ab) / (r2 + eta2)));
+    }
+    out.density_rate[a] = density_rate;
+    out.acceleration[a] = fluid_a ? Vec<Dim>(acceleration + gravity) : Vec<Dim>::Zero();
+    out.viscous_signal[a] = signal;
+  }
+}
+
+}  // namespace impulse::fluid

@@ -1,0 +1,37 @@
+#pragma once
+// Variable time step of Monaghan & Kos (1999):
+//   dt_f  = min_a sqrt(h / |a_a|)                      (force criterion)
+//   dt_cv = min_a h / (c_a + max_b |h v_ab.r_ab / (r_ab^2 + 0.01 h^2)|)   (sound + viscous)
+//   dt    = CFL min(dt_f, dt_cv)
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <span>
+
+#include "impulse/particles.hpp"
+
+namespace impulse::integrators {
+
+template <int Dim>
+double monaghan_kos_time_step(double cfl, double smoothing_length, std::span<const Kind> kind,
+                              std::span<const Vec<Dim>> acceleration,
+                              std::span<const double> sound_speed,
+                              std::span<const double> viscous_signal) {
+  double largest_force2 = 0.0;
+  double largest_signal = 0.0;
+  const auto n = static_cast<std::int64_t>(kind.size());
+#pragma omp parallel for reduction(max : largest_force2, largest_signal) schedule(static)
+  for (std::int64_t i = 0; i < n; ++i) {
+    if (kind[i] == Kind::fluid)
+      largest_force2 = std::max(largest_force2, acceleration[i].squaredNorm());
+    largest_signal = std::max(largest_signal, sound_speed[i] + viscous_signal[i]);
+  }
+  const double h = smoothing_length;
+  const double inf = std::numeric_limits<double>::infinity();
+  const double dt_force = largest_force2 > 0.0 ? std::sqrt(h / std::sqrt(largest_force2)) : inf;
+  const double dt_sound = largest_signal > 0.0 ? h / largest_signal : inf;
+  return cfl * std::min(dt_force, dt_sound);
+}
+
+}  // namespace impulse::integrators

@@ -1,0 +1,30 @@
+#pragma once
+// diagnostics.csv: one row per output time; the header names every column with its unit.
+#include <cstdint>
+#include <fstream>
+#include <string>
+
+#include "impulse/diagnostics/conservation.hpp"
+
+namespace impulse::output {
+
+struct DiagnosticsRow {
+  double time = 0.0;
+  double dt = 0.0;
+  std::int64_t step = 0;
+  std::size_t particles = 0;
+  std::int64_t removed = 0;
+  diagnostics::Conservation<2> fluid;
+};
+
+class DiagnosticsCsv {
+ public:
+  explicit DiagnosticsCsv(const std::string& path);
+  void write(const DiagnosticsRow& row);
+
+ private:
+  std::ofstream out_;
+  std::string path_;
+};
+
+}  // namespace impulse::output

@@ -1,0 +1,29 @@
+#pragma once
+// ParaView output: one VTK XML PolyData file (.vtp, binary appended, zlib-compressed) per
+// output time and particle kind, with one vertex cell per point so ParaView draws the points
+// on Apply, and a .pvd collection per kind that opens the whole run as a time series.
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "impulse/particles.hpp"
+#include "impulse/scene/settings.hpp"
+
+namespace impulse::output {
+
+// Writes the particles of one kind; `fields` picks the point data arrays.
+void write_particles_vtp(const std::string& path, const ParticleSet<2>& particles, Kind kind,
+                         const OutputSettings& fields);
+
+// A .pvd time collection, rewritten after every added frame so an interrupted run stays readable.
+class PvdCollection {
+ public:
+  explicit PvdCollection(std::string path) : path_(std::move(path)) {}
+  void add(double time, const std::string& file_relative_to_collection);
+
+ private:
+  std::string path_;
+  std::vector<std::pair<double, std::string>> frames_;
+};
+
+}  // namespace impulse::output

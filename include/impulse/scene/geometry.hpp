@@ -1,0 +1,29 @@
+#pragma once
+// Scene geometry -> particle positions on a lattice of spacing dp, and the plane-geometry
+// predicates the loader validates with.
+#include <vector>
+
+#include "impulse/scene/settings.hpp"
+
+namespace impulse::scene {
+
+using Point = Vec<2>;
+
+bool point_in_polygon(const Point& x, const std::vector<Point>& polygon);
+// True when two non-adjacent edges of the closed polygon cross or touch.
+bool polygon_self_intersects(const std::vector<Point>& polygon);
+
+// Fluid lattice points: cell centres of the lattice anchored at the domain's lower corner
+// (so regions line up with each other and with tank walls), inside any region, without
+// duplicates, and not closer than dp/2 to a wall particle.
+struct FluidPoints {
+  std::vector<Point> position;
+  std::vector<Point> velocity;
+};
+FluidPoints fluid_points(const Settings<2>& settings, const std::vector<Point>& walls);
+
+// Dynamic boundary particles of every wall: layer k sits (k + 1/2) dp outside the wall line,
+// so the fluid's first row, dp/2 inside, is dp from the walls' first row.
+std::vector<Point> wall_points(const Settings<2>& settings);
+
+}  // namespace impulse::scene

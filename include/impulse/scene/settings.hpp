@@ -1,0 +1,81 @@
+#pragma once
+// A scene after loading: every value typed, in SI units, validated, defaults filled in.
+// Produced by load_scene (scene/load_scene.hpp); docs/scene-format.md lists every key.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "impulse/fluid/density_filter.hpp"
+#include "impulse/fluid/viscosity.hpp"
+#include "impulse/kernels.hpp"
+
+namespace impulse {
+
+enum class IntegratorType { predictor_corrector, verlet };
+enum class DensityFilterType { none, shepard };
+
+template <int Dim>
+struct Box {
+  Vec<Dim> min;
+  Vec<Dim> max;
+  bool contains(const Vec<Dim>& x) const {
+    return (x.array() >= min.array()).all() && (x.array() <= max.array()).all();
+  }
+};
+
+template <int Dim>
+struct FluidRegion {
+  std::string json_path;                  // where it was declared, for messages
+  std::optional<Box<Dim>> box;            // either a box ...
+  std::vector<Vec<Dim>> polygon;          // ... or a polygon (2D)
+  Vec<Dim> velocity = Vec<Dim>::Zero();   // initial velocity, m/s
+};
+
+template <int Dim>
+struct WallSpec {
+  std::string json_path;
+  std::optional<Box<Dim>> tank;           // bottom and side walls around this box (open top)
+  std::vector<Vec<Dim>> polyline;         // or a polyline, e.g. a slope
+  bool solid_on_right = true;             // polyline: side of the travel direction the layers go
+  int layers = 3;
+};
+
+struct OutputSettings {
+  std::string directory;
+  double interval = 0.0;  // s of simulated time between frames
+  bool velocity = true, pressure = true, density = true, id = true;
+  bool write_boundaries = true;
+};
+
+template <int Dim>
+struct Settings {
+  std::string file;  // where it came from, for messages
+  std::string name;
+  std::string description;
+  Box<Dim> domain;
+  double particle_spacing = 0.0;          // dp, m
+  double smoothing_length_ratio = 1.3;    // h / dp
+  KernelType kernel = KernelType::quadratic;
+  double reference_density = 1000.0;      // rho0, kg/m^3
+  double sound_speed = 0.0;               // c0, m/s
+  double gamma = 7.0;
+  Vec<Dim> gravity = Vec<Dim>::Zero();    // m/s^2
+  fluid::ViscosityModel viscosity = fluid::ViscosityModel::artificial;
+  double artificial_alpha = 0.01;
+  DensityFilterType density_filter = DensityFilterType::shepard;
+  int density_filter_every = 30;
+  IntegratorType integrator = IntegratorType::predictor_corrector;
+  double cfl = 0.2;
+  std::optional<double> fixed_time_step;  // s
+  int verlet_euler_every = 40;
+  double end_time = 0.0;                  // s
+  std::vector<FluidRegion<Dim>> fluid;
+  std::vector<WallSpec<Dim>> walls;
+  OutputSettings output;
+  double density_band = 0.1;              // stop when |rho/rho0 - 1| exceeds this (fluid)
+  double neighbour_skin = 0.25;           // Verlet-list skin, in units of h
+
+  double smoothing_length() const { return smoothing_length_ratio * particle_spacing; }
+};
+
+}  // namespace impulse

@@ -1,0 +1,83 @@
+#pragma once
+// A WCSPH simulation: particles, their neighbour list, the scene's chosen methods, and one
+// step() that reads like the algorithm (see src/simulation.cpp).
+#include <cstdint>
+#include <variant>
+#include <vector>
+
+#include "impulse/fluid/density_filter.hpp"
+#include "impulse/fluid/eos_tait.hpp"
+#include "impulse/fluid/viscosity.hpp"
+#include "impulse/integrators/predictor_corrector.hpp"
+#include "impulse/integrators/verlet.hpp"
+#include "impulse/kernels.hpp"
+#include "impulse/neighbours/neighbour_list.hpp"
+#include "impulse/output/pass_timers.hpp"
+#include "impulse/particles.hpp"
+#include "impulse/scene/settings.hpp"
+
+namespace impulse {
+
+template <int Dim>
+class Simulation {
+ public:
+  explicit Simulation(const Settings<Dim>& settings);
+
+  // Advances by one time step. On a NaN or a density out of the scene's band the particles are
+  // rolled back to the start of the step (the last good state) and SimulationError is thrown.
+  void step();
+
+  double time() const { return time_; }
+  double last_time_step() const { return last_dt_; }
+  std::int64_t step_count() const { return steps_; }
+  std::int64_t removed_particles() const { return removed_; }
+  std::int64_t rate_evaluations() const { return rate_evaluations_; }
+  const ParticleSet<Dim>& particles() const { return particles_; }
+  const Settings<Dim>& settings() const { return settings_; }
+  const fluid::TaitEquationOfState& equation_of_state() const { return eos_; }
+  const NeighbourList<Dim>& neighbours() const { return neighbours_; }
+  const PassTimers& timers() const { return timers_; }
+  PassTimers& timers() { return timers_; }
+  // dt of the first step, before any force acts: CFL min(h / c0, sqrt(h / |g|)).
+  double initial_time_step_estimate() const;
+
+ private:
+  using Integrator = std::variant<integrators::PredictorCorrector, integrators::Verlet<Dim>>;
+
+  void create_particles();
+  void refresh_neighbours();
+  void compute_rates();
+  double next_time_step() const;
+  void advance_predictor_corrector(double dt);
+  void advance_verlet(integrators::Verlet<Dim>& verlet, double dt);
+  void filter_density_if_due();
+  void remove_escaped_particles();
+  void check_health(double dt);
+  void permute(std::span<const std::uint32_t> order);
+
+  Settings<Dim> settings_;
+  fluid::TaitEquationOfState eos_;
+  AnyKernel<Dim> kernel_;
+  fluid::AnyViscosity viscosity_;
+  fluid::AnyDensityFilter density_filter_;
+  Integrator integrator_;
+
+  ParticleSet<Dim> particles_;
+  NeighbourList<Dim> neighbours_;
+  Snapshot<Dim> step_start_;
+  std::vector<double> density_rate_;
+  std::vector<Vec<Dim>> acceleration_;
+  std::vector<double> viscous_signal_;
+  std::vector<double> scratch_;
+
+  double time_ = 0.0;
+  double last_dt_ = 0.0;
+  std::int64_t steps_ = 0;
+  std::int64_t removed_ = 0;
+  std::int64_t rate_evaluations_ = 0;
+  PassTimers timers_;
+};
+
+extern template class Simulation<2>;
+
+}  // namespace impulse

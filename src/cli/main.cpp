@@ -1,0 +1,86 @@
+// impulse: run or check a scene. Every error reaches the user here as one message and a
+// non-zero exit code; the library itself never exits.
+#include <omp.h>
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <iostream>
+
+#include "impulse/errors.hpp"
+#include "impulse/run.hpp"
+#include "impulse/scene/load_scene.hpp"
+#include "impulse/simulation.hpp"
+
+namespace {
+
+void print_check(const impulse::Simulation<2>& sim) {
+  const auto& s = sim.settings();
+  const auto& p = sim.particles();
+  const std::size_t fluid = p.count(impulse::Kind::fluid);
+  const std::size_t walls = p.size() - fluid;
+  // Per particle: SoA state, rates, the start-of-step snapshot; plus ~40 neighbour entries.
+  const double bytes_per_particle = 2 * 16 + 4 * 8 + 8 + 8 + 1 + 8 + 16 + 16 + 8 + 40 * 4 + 8;
+  std::printf("scene        %s (%s)\n", s.name.c_str(), s.file.c_str());
+  std::printf("particles    %zu fluid, %zu wall, %zu total\n", fluid, walls, p.size());
+  std::printf("dp           %.6g m, h = %.6g m (h/dp = %.3g), kernel support %.6g m\n", s.particle_spacing,
+              s.smoothing_length(), s.smoothing_length_ratio, sim.neighbours().support_radius());
+  std::printf("c0           %.6g m/s, rho0 = %.6g kg/m^3, gamma = %.3g\n", s.sound_speed, s.reference_density, s.gamma);
+  std::printf("dt estimate  %.6g s (first step), end time %.6g s, about %.3g steps\n",
+              sim.initial_time_step_estimate(), s.end_time, s.end_time / sim.initial_time_step_estimate());
+  std::printf("memory       about %.1f MiB\n", bytes_per_particle * static_cast<double>(p.size()) / 1048576.0);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Impulse: weakly compressible SPH for impulsive water waves"};
+  app.require_subcommand(1);
+
+  std::string scene_file, output_directory;
+  std::vector<std::string> overrides;
+  int threads = 0;
+  bool quiet = false;
+  long long max_steps = -1;
+
+  auto* run = app.add_subcommand("run", "run a scene");
+  run->add_option("scene", scene_file, "scene file (JSON)")->required();
+  run->add_option("--out", output_directory, "output directory (default: the scene's /output/directory)");
+  run->add_option("--set", overrides, "override a scene value: /json/pointer=value (repeatable)");
+  run->add_option("--threads", threads, "OpenMP threads (default: all cores)")->check(CLI::PositiveNumber);
+  run->add_option("--max-steps", max_steps, "stop after this many steps (for benchmarks)");
+  run->add_flag("--quiet", quiet, "no progress line");
+
+  auto* check = app.add_subcommand("check", "validate a scene and print what it will create");
+  check->add_option("scene", scene_file, "scene file (JSON)")->required();
+  check->add_option("--set", overrides, "override a scene value: /json/pointer=value (repeatable)");
+
+  CLI11_PARSE(app, argc, argv);
+  try {
+    if (threads > 0) omp_set_num_threads(threads);
+    const auto settings = impulse::load_scene(scene_file, overrides);
+    impulse::Simulation<2> sim(settings);
+    if (check->parsed()) {
+      print_check(sim);
+      return 0;
+    }
+    impulse::RunOptions options;
+    options.output_directory = output_directory;
+    options.quiet = quiet;
+    options.max_steps = max_steps;
+    std::cerr << "impulse: " << settings.name << ", " << sim.particles().size() << " particles, "
+              << omp_get_max_threads() << " thread(s)\n";
+    const auto summary = impulse::run(sim, options, std::cerr);
+    impulse::print_report(summary, sim.timers(), std::cerr);
+    std::cerr << "output: " << summary.output_directory << "/fluid.pvd (open in ParaView)\n";
+    return 0;
+  } catch (const impulse::InputError& e) {
+    std::cerr << "impulse: error: " << e.what() << '\n';
+    return 2;
+  } catch (const impulse::SimulationError& e) {
+    std::cerr << "\nimpulse: the run failed: " << e.what() << '\n';
+    return 3;
+  } catch (const std::exception& e) {
+    std::cerr << "impulse: error: " << e.what() << '\n';
+    return 1;
+  }
+}

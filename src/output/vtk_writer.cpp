@@ -1,0 +1,75 @@
+#include "impulse/output/vtk_writer.hpp"
+
+#include <vtkCellArray.h>
+#include <vtkDoubleArray.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkTypeInt64Array.h>
+#include <vtkXMLPolyDataWriter.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+
+#include "impulse/errors.hpp"
+
+namespace impulse::output {
+
+void write_particles_vtp(const std::string& path, const ParticleSet<2>& p, Kind kind, const OutputSettings& fields) {
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  vtkNew<vtkCellArray> vertices;
+  vtkNew<vtkDoubleArray> velocity, pressure, density;
+  vtkNew<vtkTypeInt64Array> id;
+  velocity->SetName("velocity");
+  velocity->SetNumberOfComponents(3);
+  pressure->SetName("pressure");
+  density->SetName("density");
+  id->SetName("id");
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.kind[i] != kind) continue;
+    const vtkIdType point = points->InsertNextPoint(p.position[i].x(), p.position[i].y(), 0.0);
+    vertices->InsertNextCell(1, &point);
+    if (fields.velocity) velocity->InsertNextTuple3(p.velocity[i].x(), p.velocity[i].y(), 0.0);
+    if (fields.pressure) pressure->InsertNextValue(p.pressure[i]);
+    if (fields.density) density->InsertNextValue(p.density[i]);
+    if (fields.id) id->InsertNextValue(p.id[i]);
+  }
+  vtkNew<vtkPolyData> poly;
+  poly->SetPoints(points);
+  poly->SetVerts(vertices);
+  if (fields.velocity) poly->GetPointData()->AddArray(velocity);
+  if (fields.pressure) poly->GetPointData()->AddArray(pressure);
+  if (fields.density) poly->GetPointData()->AddArray(density);
+  if (fields.id) poly->GetPointData()->AddArray(id);
+  if (fields.velocity) poly->GetPointData()->SetActiveVectors("velocity");
+
+  vtkNew<vtkXMLPolyDataWriter> writer;
+  writer->SetFileName(path.c_str());
+  writer->SetInputData(poly);
+  writer->SetDataModeToAppended();
+  writer->EncodeAppendedDataOff();
+  writer->SetCompressorTypeToZLib();
+  if (writer->Write() != 1) throw SimulationError("cannot write " + path);
+}
+
+void PvdCollection::add(double time, const std::string& file) {
+  frames_.emplace_back(time, file);
+  const std::string temporary = path_ + ".tmp";
+  {
+    std::ofstream out(temporary);
+    out << "<?xml version=\"1.0\"?>\n"
+           "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n  <Collection>\n";
+    out << std::setprecision(10);
+    for (const auto& [t, f] : frames_)
+      out << "    <DataSet timestep=\"" << t << "\" group=\"\" part=\"0\" file=\"" << f << "\"/>\n";
+    out << "  </Collection>\n</VTKFile>\n";
+    if (!out) throw SimulationError("cannot write " + temporary);
+  }
+  std::filesystem::rename(temporary, path_);  // atomic: readers never see half a file
+}
+
+}  // namespace impulse::output

@@ -1,0 +1,166 @@
+#include "impulse/scene/geometry.hpp"
+
+#include <cmath>
+#include <unordered_map>
+#include <unordered_set>
+
+namespace impulse::scene {
+
+namespace {
+
+double cross(const Point& a, const Point& b) { return a.x() * b.y() - a.y() * b.x(); }
+
+bool segments_touch(const Point& p1, const Point& p2, const Point& q1, const Point& q2) {
+  const double d1 = cross(q2 - q1, p1 - q1), d2 = cross(q2 - q1, p2 - q1);
+  const double d3 = cross(p2 - p1, q1 - p1), d4 = cross(p2 - p1, q2 - p1);
+  if (((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0)))
+    return true;
+  auto on_segment = [](const Point& a, const Point& b, const Point& c, double d) {
+    return d == 0.0 && std::min(a.x(), b.x()) <= c.x() && c.x() <= std::max(a.x(), b.x()) &&
+           std::min(a.y(), b.y()) <= c.y() && c.y() <= std::max(a.y(), b.y());
+  };
+  return on_segment(q1, q2, p1, d1) || on_segment(q1, q2, p2, d2) || on_segment(p1, p2, q1, d3) ||
+         on_segment(p1, p2, q2, d4);
+}
+
+// Spatial hash of points for "is there a point within distance d of x" queries.
+class PointHash {
+ public:
+  explicit PointHash(double cell) : cell_(cell) {}
+  void insert(const Point& x) { cells_[key(cell_of(x, 0, 0))].push_back(x); }
+  bool any_within(const Point& x, double distance) const {
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        auto it = cells_.find(key(cell_of(x, dx, dy)));
+        if (it == cells_.end()) continue;
+        for (const Point& y : it->second)
+          if ((x - y).squaredNorm() < distance * distance) return true;
+      }
+    return false;
+  }
+
+ private:
+  std::pair<long long, long long> cell_of(const Point& x, int dx, int dy) const {
+    return {static_cast<long long>(std::floor(x.x() / cell_)) + dx,
+            static_cast<long long>(std::floor(x.y() / cell_)) + dy};
+  }
+  static long long key(std::pair<long long, long long> c) { return c.first * 73856093LL ^ c.second * 19349663LL; }
+  double cell_;
+  std::unordered_map<long long, std::vector<Point>> cells_;
+};
+
+void add_layered_segment(const Point& a, const Point& b, bool solid_on_right, int layers, double dp,
+                         std::vector<Point>& out) {
+  const Point along = b - a;
+  const double length = along.norm();
+  if (length == 0.0) return;
+  const Point t = along / length;
+  const Point right(t.y(), -t.x());
+  const Point outward = solid_on_right ? right : Point(-right);
+  const int n = std::max(1, static_cast<int>(std::round(length / dp)));
+  const double spacing = length / n;
+  for (int k = 0; k < layers; ++k)
+    for (int i = 0; i < n; ++i)
+      out.push_back(a + (i + 0.5) * spacing * t + (k + 0.5) * dp * outward);
+}
+
+}  // namespace
+
+bool point_in_polygon(const Point& x, const std::vector<Point>& polygon) {
+  bool inside = false;
+  for (std::size_t i = 0, j = polygon.size() - 1; i < polygon.size(); j = i++) {
+    const Point& a = polygon[i];
+    const Point& b = polygon[j];
+    if ((a.y() > x.y()) != (b.y() > x.y()) &&
+        x.x() < (b.x() - a.x()) * (x.y() - a.y()) / (b.y() - a.y()) + a.x())
+      inside = !inside;
+  }
+  return inside;
+}
+
+bool polygon_self_intersects(const std::vector<Point>& polygon) {
+  const std::size_t n = polygon.size();
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = i + 1; j < n; ++j) {
+      if (j == i + 1 || (i == 0 && j == n - 1)) continue;  // adjacent edges share a vertex
+      if (segments_touch(polygon[i], polygon[(i + 1) % n], polygon[j], polygon[(j + 1) % n])) return true;
+    }
+  return false;
+}
+
+std::vector<Point> wall_points(const Settings<2>& s) {
+  const double dp = s.particle_spacing;
+  std::vector<Point> candidates;
+  for (const auto& wall : s.walls) {
+    if (wall.tank) {
+      const Point lo = wall.tank->min, hi = wall.tank->max;
+      const int L = wall.layers;
+      const int nx = static_cast<int>(std::round((hi.x() - lo.x()) / dp)) + 2 * L;
+      const int ny = static_cast<int>(std::round((hi.y() - lo.y()) / dp));
+      for (int k = 0; k < L; ++k) {
+        for (int i = 0; i < nx; ++i)  // bottom, corners included
+          candidates.emplace_back(lo.x() - L * dp + (i + 0.5) * dp, lo.y() - (k + 0.5) * dp);
+        for (int j = 0; j < ny; ++j) {  // sides, up to the top of the tank
+          candidates.emplace_back(lo.x() - (k + 0.5) * dp, lo.y() + (j + 0.5) * dp);
+          candidates.emplace_back(hi.x() + (k + 0.5) * dp, lo.y() + (j + 0.5) * dp);
+        }
+      }
+    } else {
+      for (std::size_t i = 0; i + 1 < wall.polyline.size(); ++i)
+        add_layered_segment(wall.polyline[i], wall.polyline[i + 1], wall.solid_on_right, wall.layers, dp,
+                            candidates);
+    }
+  }
+  // Where walls meet, layers overlap: keep the first of points closer than dp/2.
+  std::vector<Point> points;
+  PointHash seen(dp);
+  for (const Point& x : candidates)
+    if (!seen.any_within(x, 0.5 * dp)) {
+      seen.insert(x);
+      points.push_back(x);
+    }
+  return points;
+}
+
+FluidPoints fluid_points(const Settings<2>& s, const std::vector<Point>& walls) {
+  const double dp = s.particle_spacing;
+  PointHash near_wall(dp);
+  for (const Point& x : walls) near_wall.insert(x);
+  const Point origin = s.domain.min;
+  FluidPoints out;
+  std::unordered_set<long long> taken;
+  for (const auto& region : s.fluid) {
+    Point lo, hi;
+    if (region.box) {
+      lo = region.box->min;
+      hi = region.box->max;
+    } else {
+      lo = hi = region.polygon.front();
+      for (const Point& v : region.polygon) {
+        lo = lo.cwiseMin(v);
+        hi = hi.cwiseMax(v);
+      }
+    }
+    const double eps = 1e-9 * dp;
+    const auto first_x = static_cast<long long>(std::ceil((lo.x() - origin.x()) / dp - 0.5 - 1e-9));
+    const auto first_y = static_cast<long long>(std::ceil((lo.y() - origin.y()) / dp - 0.5 - 1e-9));
+    for (long long j = std::max(0LL, first_y);; ++j) {
+      const double y = origin.y() + (j + 0.5) * dp;
+      if (y > hi.y() + eps) break;
+      for (long long i = std::max(0LL, first_x);; ++i) {
+        const double x = origin.x() + (i + 0.5) * dp;
+        if (x > hi.x() + eps) break;
+        const Point p(x, y);
+        if (x < lo.x() - eps || y < lo.y() - eps) continue;
+        if (!region.box && !point_in_polygon(p, region.polygon)) continue;
+        if (!taken.insert((i << 32) ^ j).second) continue;
+        if (near_wall.any_within(p, 0.5 * dp)) continue;
+        out.position.push_back(p);
+        out.velocity.push_back(region.velocity);
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace impulse::scene

@@ -1,0 +1,255 @@
+#include "impulse/scene/load_scene.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "impulse/scene/geometry.hpp"
+#include "impulse/scene/json_reader.hpp"
+
+namespace impulse {
+
+using scene::JsonObject;
+using scene::describe;
+using nlohmann::json;
+
+namespace {
+
+constexpr int Dim = 2;
+
+Box<Dim> read_box(JsonObject& parent, const std::string& key) {
+  JsonObject o = parent.object(key);
+  Box<Dim> box{scene::as_vector<Dim>(o.at("min"), o.path_of("min"), o.file()),
+               scene::as_vector<Dim>(o.at("max"), o.path_of("max"), o.file())};
+  o.finish();
+  for (int d = 0; d < Dim; ++d)
+    if (!(box.max[d] > box.min[d]))
+      throw InputError(o.file(), o.path(), "expected max > min in every coordinate, found min " +
+                                               describe(o.at("min")) + " and max " + describe(o.at("max")));
+  return box;
+}
+
+void read_kernel(JsonObject& root, Settings<Dim>& s) {
+  const std::string kernel = root.choice("kernel", {"quadratic", "cubic_spline", "wendland_c2"}, "quadratic");
+  s.kernel = kernel == "quadratic" ? KernelType::quadratic
+             : kernel == "cubic_spline" ? KernelType::cubic_spline
+                                        : KernelType::wendland_c2;
+  s.particle_spacing = root.positive("particle_spacing");
+  s.smoothing_length_ratio = root.positive("smoothing_length_ratio", 1.3);
+  if (s.smoothing_length_ratio < 0.9 || s.smoothing_length_ratio > 3.0)
+    root.fail("smoothing_length_ratio", "expected h/dp in [0.9, 3], found " + describe(json(s.smoothing_length_ratio)));
+}
+
+void read_fluid_properties(JsonObject& root, Settings<Dim>& s) {
+  s.gravity = root.has("gravity") ? scene::as_vector<Dim>(root.at("gravity"), root.path_of("gravity"), root.file())
+                                  : Vec<Dim>(0.0, -9.81);
+  JsonObject props = root.object("fluid_properties");
+  s.reference_density = props.positive("density", 1000.0);
+  s.gamma = props.positive("gamma", 7.0);
+  const json& c = props.at("sound_speed");
+  if (c.is_number()) {
+    s.sound_speed = props.positive("sound_speed");
+  } else {
+    JsonObject rule = props.object("sound_speed");
+    const double factor = rule.positive("times_sqrt_g_depth");
+    const double depth = rule.positive("depth");
+    rule.finish();
+    const double g = s.gravity.norm();
+    if (g == 0.0)
+      rule.fail("times_sqrt_g_depth", "needs non-zero gravity; give the sound speed in m/s instead");
+    s.sound_speed = factor * std::sqrt(g * depth);
+  }
+  props.finish();
+}
+
+void read_viscosity(JsonObject& root, Settings<Dim>& s) {
+  if (!root.has("viscosity")) return;
+  JsonObject v = root.object("viscosity");
+  v.choice("model", {"artificial"}, "artificial");
+  s.viscosity = fluid::ViscosityModel::artificial;
+  s.artificial_alpha = v.number("alpha", 0.01);
+  if (s.artificial_alpha < 0.0 || s.artificial_alpha > 1.0)
+    v.fail("alpha", "expected a number in [0, 1], found " + describe(json(s.artificial_alpha)));
+  v.finish();
+}
+
+void read_density_filter(JsonObject& root, Settings<Dim>& s) {
+  if (!root.has("density_filter")) return;
+  JsonObject f = root.object("density_filter");
+  const std::string type = f.choice("type", {"shepard", "none"}, "shepard");
+  s.density_filter = type == "shepard" ? DensityFilterType::shepard : DensityFilterType::none;
+  if (s.density_filter == DensityFilterType::shepard)
+    s.density_filter_every = f.integer("every", 30, 1, 1000000);
+  f.finish();
+}
+
+void read_time(JsonObject& root, Settings<Dim>& s) {
+  JsonObject t = root.object("time");
+  const std::string integrator = t.choice("integrator", {"predictor_corrector", "verlet"}, "predictor_corrector");
+  s.integrator = integrator == "verlet" ? IntegratorType::verlet : IntegratorType::predictor_corrector;
+  s.cfl = t.positive("cfl", 0.2);
+  if (s.cfl > 1.0) t.fail("cfl", "expected a CFL number in (0, 1], found " + describe(json(s.cfl)));
+  if (t.has("fixed_dt")) s.fixed_time_step = t.positive("fixed_dt");
+  if (s.integrator == IntegratorType::verlet) s.verlet_euler_every = t.integer("verlet_euler_every", 40, 1, 1000000);
+  s.end_time = t.number("end");
+  if (!(s.end_time > 0.0)) t.fail("end", "expected an end time > 0 s, found " + describe(t.at("end")));
+  t.finish();
+}
+
+void read_fluid(JsonObject& root, Settings<Dim>& s) {
+  const json& list = root.at("fluid");
+  const std::string path = root.path_of("fluid");
+  if (!list.is_array() || list.empty())
+    throw InputError(s.file, path, "expected a non-empty array of fluid regions, found " + describe(list));
+  for (std::size_t k = 0; k < list.size(); ++k) {
+    JsonObject o(list[k], path + "/" + std::to_string(k), s.file);
+    FluidRegion<Dim> region;
+    region.json_path = o.path();
+    if (o.has("box") == o.has("polygon"))
+      throw InputError(s.file, o.path(), "expected exactly one of \"box\" or \"polygon\", found " + describe(list[k]));
+    if (o.has("box")) {
+      region.box = read_box(o, "box");
+      if (!s.domain.contains(region.box->min) || !s.domain.contains(region.box->max))
+        throw InputError(s.file, o.path_of("box"), "fluid region lies (partly) outside the domain");
+    } else {
+      region.polygon = scene::as_points<Dim>(o.at("polygon"), o.path_of("polygon"), s.file, 3);
+      for (std::size_t v = 0; v < region.polygon.size(); ++v)
+        if (!s.domain.contains(region.polygon[v]))
+          throw InputError(s.file, o.path_of("polygon") + "/" + std::to_string(v), "vertex lies outside the domain");
+      if (scene::polygon_self_intersects(region.polygon))
+        throw InputError(s.file, o.path_of("polygon"), "polygon intersects itself");
+    }
+    if (o.has("velocity")) region.velocity = scene::as_vector<Dim>(o.at("velocity"), o.path_of("velocity"), s.file);
+    o.finish();
+    s.fluid.push_back(std::move(region));
+  }
+}
+
+void read_walls(JsonObject& root, Settings<Dim>& s) {
+  if (!root.has("walls")) return;
+  const json& list = root.at("walls");
+  const std::string path = root.path_of("walls");
+  if (!list.is_array()) throw InputError(s.file, path, "expected an array of walls, found " + describe(list));
+  for (std::size_t k = 0; k < list.size(); ++k) {
+    JsonObject o(list[k], path + "/" + std::to_string(k), s.file);
+    WallSpec<Dim> wall;
+    wall.json_path = o.path();
+    if (o.has("tank") == o.has("polyline"))
+      throw InputError(s.file, o.path(), "expected exactly one of \"tank\" or \"polyline\", found " + describe(list[k]));
+    if (o.has("tank")) {
+      wall.tank = read_box(o, "tank");
+    } else {
+      wall.polyline = scene::as_points<Dim>(o.at("polyline"), o.path_of("polyline"), s.file, 2);
+      wall.solid_on_right = o.choice("solid_side", {"right", "left"}, "right") == "right";
+    }
+    wall.layers = o.integer("layers", 3, 1, 10);
+    o.finish();
+    s.walls.push_back(std::move(wall));
+  }
+}
+
+void read_output(JsonObject& root, Settings<Dim>& s) {
+  JsonObject o = root.object("output");
+  s.output.directory = o.string("directory");
+  if (s.output.directory.empty()) o.fail("directory", "expected a directory name, found an empty string");
+  s.output.interval = o.positive("interval");
+  if (o.has("fields")) {
+    const json& fields = o.at("fields");
+    if (!fields.is_array()) o.fail("fields", "expected an array of field names, found " + describe(fields));
+    s.output.velocity = s.output.pressure = s.output.density = s.output.id = false;
+    for (std::size_t k = 0; k < fields.size(); ++k) {
+      const std::string name = fields[k].is_string() ? fields[k].get<std::string>() : "";
+      bool* flag = name == "velocity" ? &s.output.velocity
+                   : name == "pressure" ? &s.output.pressure
+                   : name == "density"  ? &s.output.density
+                   : name == "id"       ? &s.output.id
+                                        : nullptr;
+      if (!flag)
+        throw InputError(s.file, o.path_of("fields") + "/" + std::to_string(k),
+                         "expected one of \"velocity\", \"pressure\", \"density\", \"id\", found " + describe(fields[k]));
+      *flag = true;
+    }
+  }
+  if (o.has("boundaries")) {
+    const json& b = o.at("boundaries");
+    if (!b.is_boolean()) o.fail("boundaries", "expected true or false, found " + describe(b));
+    s.output.write_boundaries = b.get<bool>();
+  }
+  o.finish();
+}
+
+void read_limits(JsonObject& root, Settings<Dim>& s) {
+  if (!root.has("limits")) return;
+  JsonObject l = root.object("limits");
+  s.density_band = l.positive("density_band", 0.1);
+  if (s.density_band >= 1.0) l.fail("density_band", "expected a fraction of rho0 in (0, 1), found " + describe(json(s.density_band)));
+  s.neighbour_skin = l.positive("neighbour_skin", 0.25);
+  l.finish();
+}
+
+}  // namespace
+
+Settings<2> parse_scene(const json& scene, const std::string& file) {
+  Settings<Dim> s;
+  s.file = file;
+  JsonObject root(scene, "", file);
+  s.name = root.string("name", "scene");
+  s.description = root.string("description", "");
+  const int dimension = root.integer("dimension", 2, 2, 3);
+  if (dimension != 2) root.fail("dimension", "only 2D scenes are supported so far, found 3");
+  s.domain = read_box(root, "domain");
+  read_kernel(root, s);
+  read_fluid_properties(root, s);
+  read_viscosity(root, s);
+  read_density_filter(root, s);
+  read_time(root, s);
+  read_fluid(root, s);
+  read_walls(root, s);
+  read_output(root, s);
+  read_limits(root, s);
+  root.finish();
+
+  // Whole-scene checks: the lattice must resolve every fluid region.
+  const auto walls = scene::wall_points(s);
+  const auto fluid = scene::fluid_points(s, walls);
+  if (fluid.position.empty())
+    throw InputError(file, "/fluid", "no fluid particle fits at particle_spacing " + describe(json(s.particle_spacing)));
+  if (fluid.position.size() > 200'000'000)
+    throw InputError(file, "/particle_spacing", "the scene would create more than 2e8 fluid particles");
+  return s;
+}
+
+void apply_override(json& scene, const std::string& assignment, const std::string& file) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos || assignment.empty() || assignment[0] != '/')
+    throw InputError(file, "", "--set expects /json/pointer=value, found \"" + assignment + "\"");
+  const std::string pointer = assignment.substr(0, eq);
+  const std::string text = assignment.substr(eq + 1);
+  json value = json::parse(text, nullptr, false);
+  if (value.is_discarded()) value = text;  // not JSON: take it as a string
+  try {
+    const json::json_pointer ptr(pointer);
+    if (!scene.contains(ptr.parent_pointer()))
+      throw InputError(file, pointer, "--set: the parent of this path does not exist in the scene");
+    scene[ptr] = value;
+  } catch (const json::exception& e) {
+    throw InputError(file, pointer, std::string("--set: not a usable JSON pointer (") + e.what() + ")");
+  }
+}
+
+Settings<2> load_scene(const std::string& path, const std::vector<std::string>& overrides) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path, "", "cannot open the scene file");
+  std::stringstream text;
+  text << in.rdbuf();
+  json scene;
+  try {
+    scene = json::parse(text.str());
+  } catch (const json::parse_error& e) {
+    throw InputError(path, "", std::string("not valid JSON: ") + e.what());
+  }
+  for (const auto& o : overrides) apply_override(scene, o, path);
+  return parse_scene(scene, path);
+}
+
+}  // namespace impulse

@@ -1,0 +1,250 @@
+#include "impulse/simulation.hpp"
+
+#include <cmath>
+#include <limits>
+#include <map>
+#include <sstream>
+
+#include "impulse/boundaries/dynamic_boundary.hpp"
+#include "impulse/errors.hpp"
+#include "impulse/fluid/rates.hpp"
+#include "impulse/integrators/time_step.hpp"
+#include "impulse/scene/geometry.hpp"
+
+namespace impulse {
+
+namespace {
+
+template <class... Fs>
+struct overloaded : Fs... {
+  using Fs::operator()...;
+};
+
+fluid::AnyViscosity make_viscosity(const Settings<2>& s) {
+  return fluid::ArtificialViscosity{s.artificial_alpha, s.smoothing_length()};
+}
+
+fluid::AnyDensityFilter make_density_filter(const Settings<2>& s) {
+  if (s.density_filter == DensityFilterType::shepard) return fluid::ShepardFilter{s.density_filter_every};
+  return fluid::NoDensityFilter{};
+}
+
+template <int Dim>
+std::variant<integrators::PredictorCorrector, integrators::Verlet<Dim>> make_integrator(const Settings<Dim>& s) {
+  if (s.integrator == IntegratorType::verlet) return integrators::Verlet<Dim>(s.verlet_euler_every);
+  return integrators::PredictorCorrector{};
+}
+
+}  // namespace
+
+template <int Dim>
+Simulation<Dim>::Simulation(const Settings<Dim>& settings)
+    : settings_(settings),
+      eos_{settings.reference_density, settings.sound_speed, settings.gamma},
+      kernel_(make_kernel<Dim>(settings.kernel, settings.smoothing_length())),
+      viscosity_(make_viscosity(settings)),
+      density_filter_(make_density_filter(settings)),
+      integrator_(make_integrator(settings)) {
+  create_particles();
+  Vec<Dim> lower = settings_.domain.min, upper = settings_.domain.max;
+  for (const auto& x : particles_.position) {
+    lower = lower.cwiseMin(x);
+    upper = upper.cwiseMax(x);
+  }
+  const double support = std::visit([](const auto& k) { return k.support_radius(); }, kernel_);
+  neighbours_ = NeighbourList<Dim>(lower, upper, support, settings_.neighbour_skin * settings_.smoothing_length());
+  fluid::apply_equation_of_state(eos_, particles_.density, particles_.pressure, particles_.sound_speed);
+}
+
+// Fluid on its lattice, walls around it; every particle starts at the hydrostatic density of
+// its depth below the free surface of its column (gravity's vertical component), so still
+// water starts still. Mass = initial density x dp^Dim: the lattice then sums to that density.
+template <int Dim>
+void Simulation<Dim>::create_particles() {
+  const double dp = settings_.particle_spacing;
+  const auto walls = scene::wall_points(settings_);
+  const auto fluid = scene::fluid_points(settings_, walls);
+
+  auto column = [&](double x) { return static_cast<long long>(std::floor((x - settings_.domain.min.x()) / dp)); };
+  std::map<long long, double> surface;  // column -> free-surface height
+  for (const auto& x : fluid.position) {
+    auto [it, fresh] = surface.try_emplace(column(x.x()), x.y() + 0.5 * dp);
+    if (!fresh) it->second = std::max(it->second, x.y() + 0.5 * dp);
+  }
+  int widest = 0;
+  for (const auto& w : settings_.walls) widest = std::max(widest, w.layers);
+  const double g = std::max(0.0, -settings_.gravity.y());
+  auto hydrostatic_density = [&](const Vec<2>& x, int window) {
+    double level = -std::numeric_limits<double>::infinity();
+    for (long long c = column(x.x()) - window; c <= column(x.x()) + window; ++c)
+      if (auto it = surface.find(c); it != surface.end()) level = std::max(level, it->second);
+    const double p = std::isfinite(level) ? std::max(0.0, settings_.reference_density * g * (level - x.y())) : 0.0;
+    return eos_.density_at(p);
+  };
+  const double cell_volume = std::pow(dp, Dim);
+  for (std::size_t i = 0; i < fluid.position.size(); ++i) {
+    const double rho = hydrostatic_density(fluid.position[i], 0);
+    particles_.add(fluid.position[i], fluid.velocity[i], rho, rho * cell_volume, Kind::fluid);
+  }
+  for (const auto& x : walls) {
+    const double rho = hydrostatic_density(x, widest + 2);
+    particles_.add(x, Vec<Dim>::Zero(), rho, rho * cell_volume, Kind::wall);
+  }
+}
+
+template <int Dim>
+double Simulation<Dim>::initial_time_step_estimate() const {
+  const double h = settings_.smoothing_length();
+  double dt = h / settings_.sound_speed;
+  if (settings_.gravity.norm() > 0.0) dt = std::min(dt, std::sqrt(h / settings_.gravity.norm()));
+  return settings_.fixed_time_step ? *settings_.fixed_time_step : settings_.cfl * dt;
+}
+
+// ---------------------------------------------------------------------------------------
+// One time step.
+template <int Dim>
+void Simulation<Dim>::step() {
+  timers_.time("neighbours", [&] { refresh_neighbours(); });
+  step_start_.save(particles_);
+  timers_.time("density rate + forces", [&] { compute_rates(); });  // rates at t^n
+  const double dt = next_time_step();
+  std::visit(overloaded{[&](integrators::PredictorCorrector&) { advance_predictor_corrector(dt); },
+                        [&](integrators::Verlet<Dim>& verlet) { advance_verlet(verlet, dt); }},
+             integrator_);
+  check_health(dt);  // rolls back and throws on NaN or density out of band
+  time_ += dt;
+  last_dt_ = dt;
+  ++steps_;
+  timers_.time("density filter", [&] { filter_density_if_due(); });
+  timers_.time("removal", [&] { remove_escaped_particles(); });
+}
+
+template <int Dim>
+void Simulation<Dim>::advance_predictor_corrector(double dt) {
+  using integrators::PredictorCorrector;
+  timers_.time("integration", [&] {
+    PredictorCorrector::predict<Dim>(step_start_, particles_.kind, density_rate_, acceleration_, dt, particles_);
+    boundaries::clamp_wall_density(particles_.kind, eos_.reference_density, particles_.density);
+  });
+  timers_.time("density rate + forces", [&] { compute_rates(); });  // rates at t^{n+1/2}
+  timers_.time("integration", [&] {
+    PredictorCorrector::correct<Dim>(step_start_, particles_.kind, density_rate_, acceleration_, dt, particles_);
+    boundaries::clamp_wall_density(particles_.kind, eos_.reference_density, particles_.density);
+  });
+}
+
+template <int Dim>
+void Simulation<Dim>::advance_verlet(integrators::Verlet<Dim>& verlet, double dt) {
+  timers_.time("integration", [&] {
+    verlet.advance(step_start_, particles_.kind, density_rate_, acceleration_, dt, particles_);
+    boundaries::clamp_wall_density(particles_.kind, eos_.reference_density, particles_.density);
+  });
+}
+// ---------------------------------------------------------------------------------------
+
+template <int Dim>
+void Simulation<Dim>::refresh_neighbours() {
+  double speed2 = 0.0, accel2 = 0.0;
+  const auto n = static_cast<std::int64_t>(particles_.size());
+  const bool have_rates = acceleration_.size() == particles_.size();
+#pragma omp parallel for reduction(max : speed2, accel2) schedule(static)
+  for (std::int64_t i = 0; i < n; ++i) {
+    speed2 = std::max(speed2, particles_.velocity[i].squaredNorm());
+    if (have_rates) accel2 = std::max(accel2, acceleration_[i].squaredNorm());
+  }
+  // Bound on the coming step's displacement, with room for dt to grow by half.
+  const double dt = 1.5 * last_dt_;
+  const double coming = dt * std::sqrt(speed2) + 0.5 * dt * dt * std::sqrt(accel2);
+  if (!neighbours_.needs_rebuild(particles_.position, coming)) return;
+  const auto order = neighbours_.cell_order(particles_.position);
+  permute(order);
+  neighbours_.build(particles_.position);
+}
+
+template <int Dim>
+void Simulation<Dim>::permute(std::span<const std::uint32_t> order) {
+  particles_.permute(order);
+  if (auto* verlet = std::get_if<integrators::Verlet<Dim>>(&integrator_)) verlet->permute(order);
+}
+
+template <int Dim>
+void Simulation<Dim>::compute_rates() {
+  const std::size_t n = particles_.size();
+  density_rate_.resize(n);
+  acceleration_.resize(n);
+  viscous_signal_.resize(n);
+  fluid::apply_equation_of_state(eos_, particles_.density, particles_.pressure, particles_.sound_speed);
+  const fluid::RatesInput<Dim> in{particles_.position, particles_.velocity, particles_.density, particles_.pressure,
+                                  particles_.sound_speed, particles_.mass, particles_.kind};
+  const fluid::RatesOutput<Dim> out{density_rate_, acceleration_, viscous_signal_};
+  std::visit([&](const auto& kernel, const auto& viscosity) {
+    fluid::continuity_and_momentum<Dim>(kernel, viscosity, neighbours_, in, settings_.gravity, out);
+  }, kernel_, viscosity_);
+  ++rate_evaluations_;
+}
+
+template <int Dim>
+double Simulation<Dim>::next_time_step() const {
+  if (settings_.fixed_time_step) return *settings_.fixed_time_step;
+  return integrators::monaghan_kos_time_step<Dim>(settings_.cfl, settings_.smoothing_length(), particles_.kind,
+                                                  acceleration_, particles_.sound_speed, viscous_signal_);
+}
+
+template <int Dim>
+void Simulation<Dim>::filter_density_if_due() {
+  const auto* shepard = std::get_if<fluid::ShepardFilter>(&density_filter_);
+  if (!shepard || steps_ % shepard->every != 0) return;
+  scratch_.resize(particles_.size());
+  std::visit([&](const auto& kernel) {
+    fluid::shepard_filter<Dim>(kernel, neighbours_, particles_.position, particles_.mass, particles_.kind,
+                               particles_.density, scratch_);
+  }, kernel_);
+  particles_.density.swap(scratch_);
+}
+
+template <int Dim>
+void Simulation<Dim>::remove_escaped_particles() {
+  std::vector<char> keep(particles_.size(), 1);
+  std::int64_t escaped = 0;
+  for (std::size_t i = 0; i < particles_.size(); ++i)
+    if (particles_.kind[i] == Kind::fluid && !settings_.domain.contains(particles_.position[i])) {
+      keep[i] = 0;
+      ++escaped;
+    }
+  if (escaped == 0) return;
+  std::vector<std::uint32_t> order;
+  for (std::size_t i = 0; i < keep.size(); ++i)
+    if (keep[i]) order.push_back(static_cast<std::uint32_t>(i));
+  permute(order);
+  removed_ += escaped;
+}
+
+template <int Dim>
+void Simulation<Dim>::check_health(double dt) {
+  const double rho0 = eos_.reference_density;
+  for (std::size_t i = 0; i < particles_.size(); ++i) {
+    const bool finite = particles_.position[i].allFinite() && particles_.velocity[i].allFinite() &&
+                        std::isfinite(particles_.density[i]);
+    const bool fluid_in_domain =
+        particles_.kind[i] == Kind::fluid && settings_.domain.contains(particles_.position[i]);
+    const double deviation = std::abs(particles_.density[i] / rho0 - 1.0);
+    if (finite && !(fluid_in_domain && deviation > settings_.density_band)) continue;
+    std::ostringstream message;
+    message << "step " << steps_ + 1 << " (t = " << time_ + dt << " s): particle id "
+            << particles_.id[i] << (particles_.kind[i] == Kind::fluid ? " (fluid)" : " (wall)") << " at ("
+            << particles_.position[i].transpose() << ") m ";
+    if (!finite)
+      message << "has a non-finite position, velocity or density";
+    else
+      message << "has density " << particles_.density[i] << " kg/m^3, " << deviation * 100.0
+              << " % from rho0 = " << rho0 << " (limit /limits/density_band = " << settings_.density_band * 100.0
+              << " %)";
+    message << "; the particles are left at the start of the step";
+    step_start_.restore(particles_);
+    throw SimulationError(message.str());
+  }
+}
+
+template class Simulation<2>;
+
+}  // namespace impulse
