@@ -7,3 +7,27 @@ function(impulse_test name label)
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES LABELS ${label})
 endfunction()
+
+impulse_test(kernels_test unit unit/kernels_test.cpp)
+impulse_test(neighbours_test unit unit/neighbours_test.cpp)
+impulse_test(eos_test unit unit/eos_test.cpp)
+impulse_test(scene_test unit unit/scene_test.cpp)
+impulse_test(vtk_output_test unit unit/vtk_output_test.cpp)
+target_link_libraries(vtk_output_test PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
+impulse_test(momentum_test unit invariants/momentum_test.cpp)
+impulse_test(threads_test unit invariants/threads_test.cpp)
+impulse_test(scenes_test unit smoke/scenes_test.cpp)
+
+# The command-line program: bad input is one clear message and a non-zero exit code.
+add_test(NAME cli_missing_scene COMMAND impulse_cli run ${PROJECT_SOURCE_DIR}/tests/data/does-not-exist.json)
+set_tests_properties(cli_missing_scene PROPERTIES LABELS unit WILL_FAIL TRUE)
+add_test(NAME cli_missing_scene_message COMMAND impulse_cli check ${PROJECT_SOURCE_DIR}/tests/data/does-not-exist.json)
+set_tests_properties(cli_missing_scene_message PROPERTIES LABELS unit
+  PASS_REGULAR_EXPRESSION "impulse: error: .*does-not-exist.json: cannot open the scene file")
+add_test(NAME cli_bad_override_message COMMAND impulse_cli check ${PROJECT_SOURCE_DIR}/scenes/dam_break_2d.json
+  --set /particle_spacing=0)
+set_tests_properties(cli_bad_override_message PROPERTIES LABELS unit
+  PASS_REGULAR_EXPRESSION "dam_break_2d.json: /particle_spacing: expected a number > 0, found the number 0")
+add_test(NAME cli_check COMMAND impulse_cli check ${PROJECT_SOURCE_DIR}/scenes/dam_break_2d.json)
+set_tests_properties(cli_check PROPERTIES LABELS unit
+  PASS_REGULAR_EXPRESSION "particles +3200 fluid, 1908 wall, 5108 total")

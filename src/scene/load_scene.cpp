@@ -37,7 +37,7 @@ void read_kernel(JsonObject& root, Settings<Dim>& s) {
   s.particle_spacing = root.positive("particle_spacing");
   s.smoothing_length_ratio = root.positive("smoothing_length_ratio", 1.3);
   if (s.smoothing_length_ratio < 0.9 || s.smoothing_length_ratio > 3.0)
-    root.fail("smoothing_length_ratio", "expected h/dp in [0.9, 3], found " + describe(json(s.smoothing_length_ratio)));
+    root.fail("smoothing_length_ratio", "expected h/dp in [0.9, 3], found " + describe(root.at("smoothing_length_ratio")));
 }
 
 void read_fluid_properties(JsonObject& root, Settings<Dim>& s) {
@@ -69,7 +69,7 @@ void read_viscosity(JsonObject& root, Settings<Dim>& s) {
   s.viscosity = fluid::ViscosityModel::artificial;
   s.artificial_alpha = v.number("alpha", 0.01);
   if (s.artificial_alpha < 0.0 || s.artificial_alpha > 1.0)
-    v.fail("alpha", "expected a number in [0, 1], found " + describe(json(s.artificial_alpha)));
+    v.fail("alpha", "expected a number in [0, 1], found " + describe(v.at("alpha")));
   v.finish();
 }
 
@@ -88,7 +88,7 @@ void read_time(JsonObject& root, Settings<Dim>& s) {
   const std::string integrator = t.choice("integrator", {"predictor_corrector", "verlet"}, "predictor_corrector");
   s.integrator = integrator == "verlet" ? IntegratorType::verlet : IntegratorType::predictor_corrector;
   s.cfl = t.positive("cfl", 0.2);
-  if (s.cfl > 1.0) t.fail("cfl", "expected a CFL number in (0, 1], found " + describe(json(s.cfl)));
+  if (s.cfl > 1.0) t.fail("cfl", "expected a CFL number in (0, 1], found " + describe(t.at("cfl")));
   if (t.has("fixed_dt")) s.fixed_time_step = t.positive("fixed_dt");
   if (s.integrator == IntegratorType::verlet) s.verlet_euler_every = t.integer("verlet_euler_every", 40, 1, 1000000);
   s.end_time = t.number("end");
@@ -182,7 +182,7 @@ void read_limits(JsonObject& root, Settings<Dim>& s) {
   if (!root.has("limits")) return;
   JsonObject l = root.object("limits");
   s.density_band = l.positive("density_band", 0.1);
-  if (s.density_band >= 1.0) l.fail("density_band", "expected a fraction of rho0 in (0, 1), found " + describe(json(s.density_band)));
+  if (s.density_band >= 1.0) l.fail("density_band", "expected a fraction of rho0 in (0, 1), found " + describe(l.at("density_band")));
   s.neighbour_skin = l.positive("neighbour_skin", 0.25);
   l.finish();
 }
@@ -213,7 +213,7 @@ Settings<2> parse_scene(const json& scene, const std::string& file) {
   const auto walls = scene::wall_points(s);
   const auto fluid = scene::fluid_points(s, walls);
   if (fluid.position.empty())
-    throw InputError(file, "/fluid", "no fluid particle fits at particle_spacing " + describe(json(s.particle_spacing)));
+    throw InputError(file, "/fluid", "no fluid particle fits on the lattice at particle_spacing = " + scene.at("particle_spacing").dump() + " m");
   if (fluid.position.size() > 200'000'000)
     throw InputError(file, "/particle_spacing", "the scene would create more than 2e8 fluid particles");
   return s;

@@ -1,0 +1,42 @@
+// Every shipped scene loads and runs a few steps with output, and writes what ParaView opens.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <sstream>
+
+#include "impulse/run.hpp"
+#include "impulse/scene/load_scene.hpp"
+
+using namespace impulse;
+namespace fs = std::filesystem;
+
+class ShippedScene : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(ShippedScene, RunsAFewSteps) {
+  Simulation<2> sim(load_scene(GetParam()));
+  RunOptions options;
+  options.output_directory = testing::TempDir() + "impulse_smoke_" + fs::path(GetParam()).stem().string();
+  options.quiet = true;
+  options.max_steps = 10;
+  std::ostringstream log;
+  const auto summary = run(sim, options, log);
+  EXPECT_EQ(summary.steps, 10);
+  EXPECT_GT(sim.time(), 0.0);
+  EXPECT_TRUE(fs::exists(options.output_directory + "/fluid.pvd"));
+  EXPECT_TRUE(fs::exists(options.output_directory + "/fluid_000000.vtp"));
+  EXPECT_TRUE(fs::exists(options.output_directory + "/diagnostics.csv"));
+  EXPECT_EQ(sim.removed_particles(), 0);
+}
+
+static std::vector<std::string> shipped_scenes() {
+  std::vector<std::string> scenes;
+  for (const auto& entry : fs::directory_iterator(IMPULSE_SOURCE_DIR "/scenes"))
+    if (entry.path().extension() == ".json") scenes.push_back(entry.path().string());
+  std::sort(scenes.begin(), scenes.end());
+  return scenes;
+}
+
+INSTANTIATE_TEST_SUITE_P(AllScenes, ShippedScene, ::testing::ValuesIn(shipped_scenes()),
+                         [](const ::testing::TestParamInfo<std::string>& info) {
+                           return fs::path(info.param).stem().string();
+                         });

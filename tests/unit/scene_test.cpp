@@ -1,0 +1,155 @@
+// Scene loading: a valid scene gives typed settings; each bad input gets a message naming the
+// file, the JSON path, what was expected and what was found.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+
+#include "impulse/errors.hpp"
+#include "impulse/scene/geometry.hpp"
+#include "impulse/scene/load_scene.hpp"
+
+using nlohmann::json;
+using namespace impulse;
+
+namespace {
+
+json minimal_scene() {
+  return json::parse(R"({
+    "name": "tank",
+    "domain": { "min": [0, 0], "max": [1, 0.6] },
+    "particle_spacing": 0.02,
+    "fluid_properties": { "sound_speed": { "times_sqrt_g_depth": 10, "depth": 0.4 } },
+    "time": { "end": 0.1 },
+    "fluid": [ { "box": { "min": [0, 0], "max": [1, 0.4] } } ],
+    "walls": [ { "tank": { "min": [0, 0], "max": [1, 0.6] } } ],
+    "output": { "directory": "out/x", "interval": 0.01 }
+  })");
+}
+
+std::string error_of(const json& scene) {
+  try {
+    parse_scene(scene, "test.json");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+}  // namespace
+
+TEST(Scene, MinimalSceneLoadsWithDefaults) {
+  const auto s = parse_scene(minimal_scene(), "test.json");
+  EXPECT_EQ(s.name, "tank");
+  EXPECT_DOUBLE_EQ(s.particle_spacing, 0.02);
+  EXPECT_DOUBLE_EQ(s.smoothing_length(), 0.026);
+  EXPECT_EQ(s.kernel, KernelType::quadratic);
+  EXPECT_NEAR(s.sound_speed, 10.0 * std::sqrt(9.81 * 0.4), 1e-12);
+  EXPECT_EQ(s.integrator, IntegratorType::predictor_corrector);
+  EXPECT_EQ(s.density_filter, DensityFilterType::shepard);
+  EXPECT_EQ(s.density_filter_every, 30);
+  EXPECT_DOUBLE_EQ(s.gravity.y(), -9.81);
+  ASSERT_EQ(s.walls.size(), 1u);
+  EXPECT_EQ(s.walls[0].layers, 3);
+}
+
+TEST(Scene, LatticeFillsTheBoxAndWallsSurroundIt) {
+  const auto s = parse_scene(minimal_scene(), "test.json");
+  const auto walls = scene::wall_points(s);
+  const auto fluid = scene::fluid_points(s, walls);
+  EXPECT_EQ(fluid.position.size(), 50u * 20u);
+  // bottom: 3 rows of 50 + 2*3 corner columns; sides: 2 * 3 columns of 30 rows
+  EXPECT_EQ(walls.size(), 3u * 56u + 2u * 3u * 30u);
+  double closest = 1e9;
+  for (const auto& f : fluid.position)
+    for (const auto& w : walls) closest = std::min(closest, (f - w).norm());
+  EXPECT_NEAR(closest, 0.02, 1e-12);
+}
+
+TEST(Scene, OverridesGoThroughTheSameValidation) {
+  json scene = minimal_scene();
+  apply_override(scene, "/time/end=0.5", "test.json");
+  apply_override(scene, "/kernel=wendland_c2", "test.json");  // not JSON: taken as a string
+  const auto s = parse_scene(scene, "test.json");
+  EXPECT_DOUBLE_EQ(s.end_time, 0.5);
+  EXPECT_EQ(s.kernel, KernelType::wendland_c2);
+  apply_override(scene, "/particle_spacing=-1", "test.json");
+  EXPECT_EQ(error_of(scene), "test.json: /particle_spacing: expected a number > 0, found the number -1");
+  EXPECT_THROW(apply_override(scene, "/nothing/here=1", "test.json"), InputError);
+  EXPECT_THROW(apply_override(scene, "time/end=1", "test.json"), InputError);
+}
+
+struct BadInput {
+  const char* name;
+  const char* pointer;  // what to change (JSON pointer)
+  const char* value;    // new value as JSON, or "DELETE"
+  const char* message;  // the exact message
+};
+
+class SceneErrors : public ::testing::TestWithParam<BadInput> {};
+
+TEST_P(SceneErrors, GiveTheExactMessage) {
+  const BadInput& bad = GetParam();
+  json scene = minimal_scene();
+  const json::json_pointer ptr(bad.pointer);
+  if (std::string(bad.value) == "DELETE")
+    scene[ptr.parent_pointer()].erase(ptr.back());
+  else
+    scene[ptr] = json::parse(bad.value);
+  EXPECT_EQ(error_of(scene), bad.message);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Table, SceneErrors,
+    ::testing::Values(
+        BadInput{"missing_dp", "/particle_spacing", "DELETE", "test.json: /particle_spacing: is required but missing"},
+        BadInput{"zero_dp", "/particle_spacing", "0", "test.json: /particle_spacing: expected a number > 0, found the number 0"},
+        BadInput{"dp_string", "/particle_spacing", "\"fine\"",
+                 "test.json: /particle_spacing: expected a number, found the string \"fine\""},
+        BadInput{"negative_end", "/time/end", "-1", "test.json: /time/end: expected an end time > 0 s, found the number -1"},
+        BadInput{"typo", "/time/cfll", "0.3",
+                 "test.json: /time/cfll: unknown key (a typo?); known keys here: cfl, end, fixed_dt, integrator"},
+        BadInput{"kernel", "/kernel", "\"gauss\"",
+                 "test.json: /kernel: expected one of \"quadratic\", \"cubic_spline\", \"wendland_c2\", found the string \"gauss\""},
+        BadInput{"fluid_outside", "/fluid/0/box/max", "[1.5, 0.4]",
+                 "test.json: /fluid/0/box: fluid region lies (partly) outside the domain"},
+        BadInput{"point_size", "/fluid/0/box/min", "[0]",
+                 "test.json: /fluid/0/box/min: expected an array of 2 numbers, found the array [0]"},
+        BadInput{"inverted_box", "/domain/max", "[-1, 0.6]",
+                 "test.json: /domain: expected max > min in every coordinate, found min the array [0,0] and max the array [-1,0.6]"},
+        BadInput{"self_intersecting", "/fluid/0", R"({"polygon": [[0,0],[1,0.4],[1,0],[0,0.4]]})",
+                 "test.json: /fluid/0/polygon: polygon intersects itself"},
+        BadInput{"layers", "/walls/0/layers", "0", "test.json: /walls/0/layers: expected an integer in [1, 10], found the number 0"},
+        BadInput{"no_fluid", "/fluid", "[]", "test.json: /fluid: expected a non-empty array of fluid regions, found the array []"},
+        BadInput{"cfl", "/time/cfl", "2", "test.json: /time/cfl: expected a CFL number in (0, 1], found the number 2"},
+        BadInput{"field", "/output/fields", "[\"velocity\", \"vorticity\"]",
+                 "test.json: /output/fields/1: expected one of \"velocity\", \"pressure\", \"density\", \"id\", found the string \"vorticity\""},
+        BadInput{"dimension", "/dimension", "3", "test.json: /dimension: only 2D scenes are supported so far, found 3"},
+        BadInput{"tiny_region", "/fluid/0/box/max", "[0.001, 0.001]",
+                 "test.json: /fluid: no fluid particle fits on the lattice at particle_spacing = 0.02 m"}),
+    [](const ::testing::TestParamInfo<BadInput>& info) { return std::string(info.param.name); });
+
+TEST(Scene, FileErrorsNameTheFile) {
+  try {
+    load_scene("/nonexistent/scene.json");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "/nonexistent/scene.json: cannot open the scene file");
+  }
+  const std::string path = testing::TempDir() + "broken.json";
+  std::ofstream(path) << "{ \"name\": ";
+  try {
+    load_scene(path);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("broken.json: not valid JSON"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Geometry, PolygonPredicates) {
+  const std::vector<scene::Point> square{{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+  EXPECT_TRUE(scene::point_in_polygon({0.5, 0.5}, square));
+  EXPECT_FALSE(scene::point_in_polygon({1.5, 0.5}, square));
+  EXPECT_FALSE(scene::polygon_self_intersects(square));
+  EXPECT_TRUE(scene::polygon_self_intersects({{0, 0}, {1, 1}, {1, 0}, {0, 1}}));
+}

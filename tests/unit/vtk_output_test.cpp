@@ -1,0 +1,61 @@
+// The .vtp files read back with VTK's own XML reader: points, one vertex cell per point,
+// and the point data arrays with their values; the .pvd collection lists the frames.
+#include <gtest/gtest.h>
+#include <vtkCellArray.h>
+#include <vtkDataArray.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkXMLPolyDataReader.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "impulse/output/vtk_writer.hpp"
+
+using namespace impulse;
+
+TEST(VtkOutput, FluidFrameReadsBackWithVtk) {
+  ParticleSet<2> p;
+  p.add(Vec<2>(0.1, 0.2), Vec<2>(1.0, -2.0), 1001.0, 0.4, Kind::fluid);
+  p.add(Vec<2>(0.0, -0.01), Vec<2>(0.0, 0.0), 1000.0, 0.4, Kind::wall);
+  p.add(Vec<2>(0.3, 0.4), Vec<2>(-0.5, 0.25), 999.0, 0.4, Kind::fluid);
+  p.pressure = {12.5, 0.0, -3.0};
+  const std::string dir = testing::TempDir() + "impulse_vtk";
+  std::filesystem::create_directories(dir);
+  const std::string file = dir + "/fluid_000000.vtp";
+  output::write_particles_vtp(file, p, Kind::fluid, OutputSettings{});
+
+  vtkNew<vtkXMLPolyDataReader> reader;
+  reader->SetFileName(file.c_str());
+  reader->Update();
+  vtkPolyData* poly = reader->GetOutput();
+  ASSERT_EQ(poly->GetNumberOfPoints(), 2);
+  EXPECT_EQ(poly->GetNumberOfVerts(), 2);  // ParaView shows vertices on Apply
+  double x[3];
+  poly->GetPoint(1, x);
+  EXPECT_DOUBLE_EQ(x[0], 0.3);
+  EXPECT_DOUBLE_EQ(x[1], 0.4);
+  auto* velocity = poly->GetPointData()->GetArray("velocity");
+  ASSERT_NE(velocity, nullptr);
+  EXPECT_EQ(velocity->GetNumberOfComponents(), 3);
+  EXPECT_DOUBLE_EQ(velocity->GetComponent(0, 1), -2.0);
+  EXPECT_DOUBLE_EQ(poly->GetPointData()->GetArray("pressure")->GetComponent(1, 0), -3.0);
+  EXPECT_DOUBLE_EQ(poly->GetPointData()->GetArray("density")->GetComponent(0, 0), 1001.0);
+  EXPECT_DOUBLE_EQ(poly->GetPointData()->GetArray("id")->GetComponent(1, 0), 2.0);
+
+  std::ifstream raw(file, std::ios::binary);
+  std::stringstream text;
+  text << raw.rdbuf();
+  EXPECT_NE(text.str().find("format=\"appended\""), std::string::npos);
+  EXPECT_NE(text.str().find("compressor=\"vtkZLibDataCompressor\""), std::string::npos);
+
+  output::PvdCollection pvd(dir + "/fluid.pvd");
+  pvd.add(0.0, "fluid_000000.vtp");
+  pvd.add(0.01, "fluid_000001.vtp");
+  std::ifstream collection(dir + "/fluid.pvd");
+  std::stringstream pvd_text;
+  pvd_text << collection.rdbuf();
+  EXPECT_NE(pvd_text.str().find("timestep=\"0.01\" group=\"\" part=\"0\" file=\"fluid_000001.vtp\""), std::string::npos);
+}
