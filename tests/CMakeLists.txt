@@ -31,3 +31,6 @@ set_tests_properties(cli_bad_override_message PROPERTIES LABELS unit
 add_test(NAME cli_check COMMAND impulse_cli check ${PROJECT_SOURCE_DIR}/scenes/dam_break_2d.json)
 set_tests_properties(cli_check PROPERTIES LABELS unit
   PASS_REGULAR_EXPRESSION "particles +3200 fluid, 1908 wall, 5108 total")
+
+impulse_test(dam_break_test validation validation/dam_break_test.cpp)
+impulse_test(still_water_test validation validation/still_water_test.cpp)

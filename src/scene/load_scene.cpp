@@ -78,8 +78,7 @@ void read_density_filter(JsonObject& root, Settings<Dim>& s) {
   JsonObject f = root.object("density_filter");
   const std::string type = f.choice("type", {"shepard", "none"}, "shepard");
   s.density_filter = type == "shepard" ? DensityFilterType::shepard : DensityFilterType::none;
-  if (s.density_filter == DensityFilterType::shepard)
-    s.density_filter_every = f.integer("every", 30, 1, 1000000);
+  s.density_filter_every = f.integer("every", 30, 1, 1000000);  // kept when off, so --set can toggle
   f.finish();
 }
 

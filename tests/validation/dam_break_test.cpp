@@ -1,0 +1,92 @@
+// Dam break against Martin & Moyce (1952): surge front Z = z/a against T = t sqrt(2g/a),
+// T <= 3, both column sizes of the experiment. The front is the largest x of the fluid
+// particles plus dp/2 (so Z = 1 at t = 0), recorded every step and interpolated in time.
+//
+// Numerical fronts run ahead of this experiment (the gate release delays it). Reported: the
+// RMS relative error in Z raw, and after shifting the experiment by the best-fit dT in
+// [0, 0.4]. Asserted: raw <= 20 %, shifted <= 3 % (issue targets; DualSPHysics 5.4 gives
+// 15-16 % raw and 0.9 % shifted on the same data).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "impulse/scene/load_scene.hpp"
+#include "impulse/simulation.hpp"
+#include "reference_csv.hpp"
+
+using namespace impulse;
+
+namespace {
+
+struct FrontHistory {
+  std::vector<double> T, Z;
+  double at(double t) const {  // linear interpolation; Z = 1 before release
+    if (t <= T.front()) return 1.0;
+    const auto it = std::lower_bound(T.begin(), T.end(), t);
+    if (it == T.end()) return Z.back();
+    const std::size_t k = static_cast<std::size_t>(it - T.begin());
+    const double w = (t - T[k - 1]) / (T[k] - T[k - 1]);
+    return Z[k - 1] + w * (Z[k] - Z[k - 1]);
+  }
+};
+
+double rms_relative(const FrontHistory& sim, const std::vector<double>& T, const std::vector<double>& Z, double shift) {
+  double sum = 0.0;
+  for (std::size_t k = 0; k < T.size(); ++k) {
+    const double e = (sim.at(T[k] - shift) - Z[k]) / Z[k];
+    sum += e * e;
+  }
+  return std::sqrt(sum / static_cast<double>(T.size()));
+}
+
+}  // namespace
+
+TEST(DamBreak, SurgeFrontAgainstMartinMoyce) {
+  const double a = 0.05715;
+  const double dp = a / 30.0;
+  const auto settings = load_scene(IMPULSE_SOURCE_DIR "/scenes/dam_break_2d.json",
+                                   {"/particle_spacing=" + std::to_string(dp), "/time/end=0.17"});
+  Simulation<2> sim(settings);
+  const double time_scale = std::sqrt(2.0 * 9.81 / a);
+  FrontHistory front;
+  auto record = [&] {
+    double x = 0.0;
+    const auto& p = sim.particles();
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if (p.kind[i] == Kind::fluid) x = std::max(x, p.position[i].x());
+    front.T.push_back(sim.time() * time_scale);
+    front.Z.push_back((x + 0.5 * dp) / a);
+  };
+  record();
+  while (sim.time() * time_scale < 3.2) {
+    sim.step();
+    record();
+  }
+  auto data = reference::read_reference_csv(IMPULSE_SOURCE_DIR "/tests/data/dambreak_martin_moyce1952_surge_front.csv");
+  std::vector<double> T, Z;
+  for (std::size_t k = 0; k < data["T_nondim"].size(); ++k) {
+    const double t = std::stod(data["T_nondim"][k]);
+    if (t > 3.0) continue;
+    T.push_back(t);
+    Z.push_back(std::stod(data["Z_nondim"][k]));
+  }
+  ASSERT_GE(T.size(), 8u);
+  const double raw = rms_relative(front, T, Z, 0.0);
+  double best = raw, best_shift = 0.0;
+  for (double shift = 0.0; shift <= 0.4 + 1e-12; shift += 0.005) {
+    const double e = rms_relative(front, T, Z, shift);
+    if (e < best) best = e, best_shift = shift;
+  }
+  std::printf("dam break, dp = a/30 (%zu fluid particles), %lld steps: front RMS relative error %.2f %% raw, "
+              "%.2f %% after shifting the experiment by dT = %.3f\n",
+              sim.particles().count(Kind::fluid), static_cast<long long>(sim.step_count()), 100 * raw, 100 * best,
+              best_shift);
+  for (std::size_t k = 0; k < T.size(); ++k)
+    std::printf("  T = %.3f  Z_exp = %.3f  Z_sim = %.3f  Z_sim(T - dT) = %.3f\n", T[k], Z[k], front.at(T[k]),
+                front.at(T[k] - best_shift));
+  EXPECT_EQ(sim.removed_particles(), 0);
+  EXPECT_LE(raw, 0.20);
+  EXPECT_LE(best, 0.03);
+}

@@ -1,0 +1,33 @@
+#pragma once
+// Reads the reference CSV files in tests/data: lines starting with '#' are provenance, the
+// first other line is the header.
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace impulse::reference {
+
+inline std::map<std::string, std::vector<std::string>> read_reference_csv(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot open " + path);
+  std::string line;
+  std::vector<std::string> header;
+  std::map<std::string, std::vector<std::string>> columns;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::vector<std::string> cells;
+    std::stringstream row(line);
+    for (std::string cell; std::getline(row, cell, ',');) cells.push_back(cell);
+    if (header.empty()) {
+      header = cells;
+      continue;
+    }
+    for (std::size_t k = 0; k < header.size() && k < cells.size(); ++k) columns[header[k]].push_back(cells[k]);
+  }
+  return columns;
+}
+
+}  // namespace impulse::reference
