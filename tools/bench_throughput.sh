@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# Throughput benchmark (measures, asserts nothing): the DualSPHysics CaseDambreakVal2D settings
+# (scenes/dam_break_dualsphysics_2d.json) at three resolutions for a fixed number of steps,
+# with 1 and 2 threads. Prints particles, steps, force evaluations, wall time,
+# particle-steps/s and particle-force-evaluations/s.
+#
+#   tools/bench_throughput.sh [STEPS]        fixed-step ladder (default 200 steps)
+#   tools/bench_throughput.sh --window       the first 0.1 s at dp = 0.005 m with 2 threads
+set -euo pipefail
+here="$(cd "$(dirname "$0")/.." && pwd)"
+impulse="${IMPULSE:-$here/build/impulse}"
+scene="$here/scenes/dam_break_dualsphysics_2d.json"
+out="$(mktemp -d)"
+trap 'rm -rf "$out"' EXIT
+
+run() {  # threads dp extra-args...
+  local threads=$1 dp=$2
+  shift 2
+  "$impulse" run "$scene" --quiet --threads "$threads" --out "$out/run" --set /particle_spacing="$dp" \
+    --set /output/interval=1000 "$@" 2>&1 |
+    awk -v threads="$threads" -v dp="$dp" '
+      /^simulated/ { wall = $5; steps = $10; evals = $12; particles = $15 }
+      /^throughput/ { ps = $2; pfe = $4 }
+      END { printf "%-8s %-7s %10s %8s %8s %10s %14s %14s\n", dp, threads, particles, steps, evals, wall, ps, pfe }'
+}
+
+printf "%-8s %-7s %10s %8s %8s %10s %14s %14s\n" "dp_m" "threads" "particles" "steps" "evals" "wall_s" \
+  "particle_st/s" "part_force/s"
+if [ "${1:-}" = "--window" ]; then
+  run 2 0.005 --set /time/end=0.1
+  exit 0
+fi
+steps="${1:-200}"
+for dp in 0.01414 0.00707 0.003536; do  # about 10k, 40k and 160k fluid particles
+  for threads in 1 2; do
+    run "$threads" "$dp" --max-steps "$steps"
+  done
+done
