@@ -123,12 +123,14 @@ template <int Dim>
 void Simulation<Dim>::advance_predictor_corrector(double dt) {
   using integrators::PredictorCorrector;
   timers_.time("integration", [&] {
-    PredictorCorrector::predict<Dim>(step_start_, particles_.kind, density_rate_, acceleration_, dt, particles_);
+    PredictorCorrector::predict<Dim>(step_start_, particles_.kind, density_rate_, acceleration_, dt,
+                                     particles_.position, particles_.velocity, particles_.density);
     boundaries::clamp_wall_density(particles_.kind, eos_.reference_density, particles_.density);
   });
   timers_.time("density rate + forces", [&] { compute_rates(); });  // rates at t^{n+1/2}
   timers_.time("integration", [&] {
-    PredictorCorrector::correct<Dim>(step_start_, particles_.kind, density_rate_, acceleration_, dt, particles_);
+    PredictorCorrector::correct<Dim>(step_start_, particles_.kind, density_rate_, acceleration_, dt,
+                                     particles_.position, particles_.velocity, particles_.density);
     boundaries::clamp_wall_density(particles_.kind, eos_.reference_density, particles_.density);
   });
 }
@@ -136,7 +138,8 @@ void Simulation<Dim>::advance_predictor_corrector(double dt) {
 template <int Dim>
 void Simulation<Dim>::advance_verlet(integrators::Verlet<Dim>& verlet, double dt) {
   timers_.time("integration", [&] {
-    verlet.advance(step_start_, particles_.kind, density_rate_, acceleration_, dt, particles_);
+    verlet.advance(step_start_, particles_.kind, density_rate_, acceleration_, dt, particles_.position,
+                   particles_.velocity, particles_.density);
     boundaries::clamp_wall_density(particles_.kind, eos_.reference_density, particles_.density);
   });
 }
@@ -204,19 +207,19 @@ void Simulation<Dim>::filter_density_if_due() {
 
 template <int Dim>
 void Simulation<Dim>::remove_escaped_particles() {
-  std::vector<char> keep(particles_.size(), 1);
-  std::int64_t escaped = 0;
-  for (std::size_t i = 0; i < particles_.size(); ++i)
-    if (particles_.kind[i] == Kind::fluid && !settings_.domain.contains(particles_.position[i])) {
-      keep[i] = 0;
-      ++escaped;
-    }
-  if (escaped == 0) return;
+  auto escaped = [&](std::size_t i) {
+    return particles_.kind[i] == Kind::fluid && !settings_.domain.contains(particles_.position[i]);
+  };
+  std::size_t first = 0;
+  while (first < particles_.size() && !escaped(first)) ++first;
+  if (first == particles_.size()) return;  // the common case: nothing to do, nothing allocated
   std::vector<std::uint32_t> order;
-  for (std::size_t i = 0; i < keep.size(); ++i)
-    if (keep[i]) order.push_back(static_cast<std::uint32_t>(i));
+  for (std::size_t i = 0; i < particles_.size(); ++i)
+    if (escaped(i))
+      ++removed_;
+    else
+      order.push_back(static_cast<std::uint32_t>(i));
   permute(order);
-  removed_ += escaped;
 }
 
 template <int Dim>

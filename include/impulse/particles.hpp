@@ -51,14 +51,6 @@ struct ParticleSet {
     apply(id, order);
   }
 
-  // Keeps only the particles with keep[i] true, in their current order.
-  void retain(const std::vector<char>& keep) {
-    std::vector<std::uint32_t> order;
-    for (std::size_t i = 0; i < keep.size(); ++i)
-      if (keep[i]) order.push_back(static_cast<std::uint32_t>(i));
-    permute(order);
-  }
-
   std::size_t count(Kind k) const {
     std::size_t n = 0;
     for (Kind each : kind) n += (each == k);

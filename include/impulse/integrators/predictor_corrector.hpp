@@ -19,15 +19,16 @@ struct PredictorCorrector {
   template <int Dim>
   static void predict(const Snapshot<Dim>& start, std::span<const Kind> kind,
                       std::span<const double> density_rate, std::span<const Vec<Dim>> acceleration,
-                      double dt, ParticleSet<Dim>& p) {
+                      double dt, std::span<Vec<Dim>> position, std::span<Vec<Dim>> velocity,
+                      std::span<double> density) {
     const double half = 0.5 * dt;
-    const auto n = static_cast<std::int64_t>(p.size());
+    const auto n = static_cast<std::int64_t>(position.size());
 #pragma omp parallel for schedule(static)
     for (std::int64_t i = 0; i < n; ++i) {
-      p.density[i] = start.density[i] + half * density_rate[i];
+      density[i] = start.density[i] + half * density_rate[i];
       if (kind[i] != Kind::fluid) continue;
-      p.velocity[i] = start.velocity[i] + half * acceleration[i];
-      p.position[i] = start.position[i] + half * start.velocity[i];
+      velocity[i] = start.velocity[i] + half * acceleration[i];
+      position[i] = start.position[i] + half * start.velocity[i];
     }
   }
 
@@ -35,16 +36,17 @@ struct PredictorCorrector {
   template <int Dim>
   static void correct(const Snapshot<Dim>& start, std::span<const Kind> kind,
                       std::span<const double> density_rate, std::span<const Vec<Dim>> acceleration,
-                      double dt, ParticleSet<Dim>& p) {
+                      double dt, std::span<Vec<Dim>> position, std::span<Vec<Dim>> velocity,
+                      std::span<double> density) {
     const double half = 0.5 * dt;
-    const auto n = static_cast<std::int64_t>(p.size());
+    const auto n = static_cast<std::int64_t>(position.size());
 #pragma omp parallel for schedule(static)
     for (std::int64_t i = 0; i < n; ++i) {
-      p.density[i] = start.density[i] + dt * density_rate[i];  // 2 (rho^n + dt/2 D) - rho^n
+      density[i] = start.density[i] + dt * density_rate[i];  // 2 (rho^n + dt/2 D) - rho^n
       if (kind[i] != Kind::fluid) continue;
       const Vec<Dim> v_half = start.velocity[i] + half * acceleration[i];
-      p.velocity[i] = 2.0 * v_half - start.velocity[i];
-      p.position[i] = start.position[i] + dt * v_half;
+      velocity[i] = 2.0 * v_half - start.velocity[i];
+      position[i] = start.position[i] + dt * v_half;
     }
   }
 };

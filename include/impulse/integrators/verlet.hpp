@@ -23,21 +23,22 @@ class Verlet {
   // `start` holds phi^n (saved before this call); phi^{n-1} is kept from the previous step.
   void advance(const Snapshot<Dim>& start, std::span<const Kind> kind,
                std::span<const double> density_rate, std::span<const Vec<Dim>> acceleration,
-               double dt, ParticleSet<Dim>& p) {
-    const bool euler = previous_velocity_.size() != p.size() || steps_ % euler_every_ == 0;
+               double dt, std::span<Vec<Dim>> position, std::span<Vec<Dim>> velocity,
+               std::span<double> density) {
+    const bool euler = previous_velocity_.size() != position.size() || steps_ % euler_every_ == 0;
     if (euler) {
       previous_velocity_ = start.velocity;
       previous_density_ = start.density;
     }
     const double lag = euler ? dt : 2.0 * dt;  // distance in time from phi^{n-1} (or phi^n)
-    const auto n = static_cast<std::int64_t>(p.size());
+    const auto n = static_cast<std::int64_t>(position.size());
 #pragma omp parallel for schedule(static)
     for (std::int64_t i = 0; i < n; ++i) {
-      p.density[i] = previous_density_[i] + lag * density_rate[i];
+      density[i] = previous_density_[i] + lag * density_rate[i];
       previous_density_[i] = start.density[i];
       if (kind[i] != Kind::fluid) continue;
-      p.position[i] = start.position[i] + dt * start.velocity[i] + 0.5 * dt * dt * acceleration[i];
-      p.velocity[i] = previous_velocity_[i] + lag * acceleration[i];
+      position[i] = start.position[i] + dt * start.velocity[i] + 0.5 * dt * dt * acceleration[i];
+      velocity[i] = previous_velocity_[i] + lag * acceleration[i];
       previous_velocity_[i] = start.velocity[i];
     }
     ++steps_;
