@@ -18,6 +18,7 @@ find_package(VTK 9 REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(muparser REQUIRED)
 find_package(GTest REQUIRED)
 
 add_library(impulse_warnings INTERFACE)
@@ -32,6 +33,7 @@ add_library(impulse
   src/scene/json_reader.cpp
   src/scene/load_scene.cpp
   src/scene/geometry.cpp
+  src/scene/expression.cpp
   src/output/vtk_writer.cpp
   src/output/progress.cpp
   src/output/diagnostics_csv.cpp
@@ -41,7 +43,7 @@ add_library(impulse
 target_include_directories(impulse PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(impulse
   PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json
-  PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::IOXML impulse_warnings)
+  PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::IOXML muparser::muparser impulse_warnings)
 
 add_executable(impulse_cli src/cli/main.cpp)
 set_target_properties(impulse_cli PROPERTIES OUTPUT_NAME impulse)

@@ -8,6 +8,7 @@
 #include "impulse/boundaries/dynamic_boundary.hpp"
 #include "impulse/errors.hpp"
 #include "impulse/fluid/rates.hpp"
+#include "impulse/fluid/velocity_gradient.hpp"
 #include "impulse/integrators/time_step.hpp"
 #include "impulse/scene/geometry.hpp"
 
@@ -21,7 +22,22 @@ struct overloaded : Fs... {
 };
 
 fluid::AnyViscosity make_viscosity(const Settings<2>& s) {
+  const fluid::LaminarViscosity laminar{s.kinematic_viscosity, s.smoothing_length()};
+  switch (s.viscosity) {
+    case fluid::ViscosityModel::laminar: return laminar;
+    case fluid::ViscosityModel::laminar_sps: return fluid::LaminarSpsViscosity{laminar, s.sps};
+    case fluid::ViscosityModel::artificial: break;
+  }
   return fluid::ArtificialViscosity{s.artificial_alpha, s.smoothing_length()};
+}
+
+std::variant<fluid::NoCorrection, fluid::CorrectViscous, fluid::CorrectAll> make_correction(const Settings<2>& s) {
+  switch (s.correction) {
+    case fluid::CorrectionMode::viscous: return fluid::CorrectViscous{};
+    case fluid::CorrectionMode::all: return fluid::CorrectAll{};
+    case fluid::CorrectionMode::none: break;
+  }
+  return fluid::NoCorrection{};
 }
 
 fluid::AnyDensityFilter make_density_filter(const Settings<2>& s) {
@@ -40,9 +56,10 @@ std::variant<integrators::PredictorCorrector, integrators::Verlet<Dim>> make_int
 template <int Dim>
 Simulation<Dim>::Simulation(const Settings<Dim>& settings)
     : settings_(settings),
-      eos_{settings.reference_density, settings.sound_speed, settings.gamma},
+      eos_{settings.reference_density, settings.sound_speed, settings.gamma, settings.background_pressure},
       kernel_(make_kernel<Dim>(settings.kernel, settings.smoothing_length())),
       viscosity_(make_viscosity(settings)),
+      correction_(make_correction(settings)),
       density_filter_(make_density_filter(settings)),
       integrator_(make_integrator(settings)) {
   create_particles();
@@ -79,11 +96,18 @@ void Simulation<Dim>::create_particles() {
     for (long long c = column(x.x()) - window; c <= column(x.x()) + window; ++c)
       if (auto it = surface.find(c); it != surface.end()) level = std::max(level, it->second);
     const double p = std::isfinite(level) ? std::max(0.0, settings_.reference_density * g * (level - x.y())) : 0.0;
-    return eos_.density_at(p);
+    return eos_.density_at(eos_.background_pressure + p);
   };
   const double cell_volume = std::pow(dp, Dim);
   for (std::size_t i = 0; i < fluid.position.size(); ++i) {
-    const double rho = hydrostatic_density(fluid.position[i], 0);
+    const double given = fluid.pressure[i];
+    const double rho = std::isnan(given) ? hydrostatic_density(fluid.position[i], 0)
+                                         : eos_.density_at(eos_.background_pressure + given);
+    if (!(rho > 0.0))
+      throw InputError(settings_.file, "/fluid", "the initial pressure " + std::to_string(given) + " Pa at (" +
+                                                     std::to_string(fluid.position[i].x()) + ", " +
+                                                     std::to_string(fluid.position[i].y()) +
+                                                     ") is below what the equation of state can give (-B)");
     particles_.add(fluid.position[i], fluid.velocity[i], rho, rho * cell_volume, Kind::fluid);
   }
   for (const auto& x : walls) {
@@ -106,7 +130,7 @@ template <int Dim>
 void Simulation<Dim>::step() {
   timers_.time("neighbours", [&] { refresh_neighbours(); });
   step_start_.save(particles_);
-  timers_.time("density rate + forces", [&] { compute_rates(); });  // rates at t^n
+  compute_rates();  // rates at t^n
   const double dt = next_time_step();
   std::visit(overloaded{[&](integrators::PredictorCorrector&) { advance_predictor_corrector(dt); },
                         [&](integrators::Verlet<Dim>& verlet) { advance_verlet(verlet, dt); }},
@@ -127,7 +151,7 @@ void Simulation<Dim>::advance_predictor_corrector(double dt) {
                                      particles_.position, particles_.velocity, particles_.density);
     boundaries::clamp_wall_density(particles_.kind, eos_.reference_density, particles_.density);
   });
-  timers_.time("density rate + forces", [&] { compute_rates(); });  // rates at t^{n+1/2}
+  compute_rates();  // rates at t^{n+1/2}
   timers_.time("integration", [&] {
     PredictorCorrector::correct<Dim>(step_start_, particles_.kind, density_rate_, acceleration_, dt,
                                      particles_.position, particles_.velocity, particles_.density);
@@ -170,20 +194,69 @@ void Simulation<Dim>::permute(std::span<const std::uint32_t> order) {
   if (auto* verlet = std::get_if<integrators::Verlet<Dim>>(&integrator_)) verlet->permute(order);
 }
 
+// Equation of state, then what the pair pass needs beyond the particle state (only what the
+// scene's options use), then the pair pass itself.
 template <int Dim>
 void Simulation<Dim>::compute_rates() {
   const std::size_t n = particles_.size();
   density_rate_.resize(n);
   acceleration_.resize(n);
   viscous_signal_.resize(n);
-  fluid::apply_equation_of_state(eos_, particles_.density, particles_.pressure, particles_.sound_speed);
-  const fluid::RatesInput<Dim> in{particles_.position, particles_.velocity, particles_.density, particles_.pressure,
-                                  particles_.sound_speed, particles_.mass, particles_.kind};
+  timers_.time("equation of state", [&] {
+    fluid::apply_equation_of_state(eos_, particles_.density, particles_.pressure, particles_.sound_speed);
+  });
+  const bool corrected = !std::holds_alternative<fluid::NoCorrection>(correction_);
+  if (corrected) timers_.time("Bonet-Lok matrices", [&] { compute_correction_matrices(); });
+  const auto* sps = std::get_if<fluid::LaminarSpsViscosity>(&viscosity_);
+  if (sps) {
+    timers_.time("SPS stress", [&] {
+      velocity_gradient_.resize(n);
+      sps_stress_.resize(n);
+      std::visit([&](const auto& kernel) {
+        fluid::velocity_gradient<Dim>(kernel, neighbours_, particles_.position, particles_.velocity, particles_.mass,
+                                      particles_.density, particles_.kind, correction_matrices_, velocity_gradient_);
+      }, kernel_);
+      fluid::sps_stress<Dim>(sps->sps, particles_.kind, velocity_gradient_, sps_stress_);
+    });
+  }
+  fluid::RatesInput<Dim> in{particles_.position, particles_.velocity, particles_.density, particles_.pressure,
+                            particles_.sound_speed, particles_.mass, particles_.kind};
+  in.correction = correction_matrices_;
+  in.sps_stress = sps_stress_;
   const fluid::RatesOutput<Dim> out{density_rate_, acceleration_, viscous_signal_};
-  std::visit([&](const auto& kernel, const auto& viscosity) {
-    fluid::continuity_and_momentum<Dim>(kernel, viscosity, neighbours_, in, settings_.gravity, out);
-  }, kernel_, viscosity_);
+  timers_.time("density rate + forces", [&] {
+    std::visit([&](const auto& kernel, const auto& viscosity, const auto& correction) {
+      using Correction = std::decay_t<decltype(correction)>;
+      fluid::continuity_and_momentum<Dim, Correction>(kernel, viscosity, neighbours_, in, settings_.gravity, out);
+    }, kernel_, viscosity_, correction_);
+  });
   ++rate_evaluations_;
+}
+
+template <int Dim>
+void Simulation<Dim>::compute_correction_matrices() {
+  correction_matrices_.resize(particles_.size());
+  correction_fallbacks_ = std::visit([&](const auto& kernel) {
+    return fluid::bonet_lok_matrices<Dim>(kernel, neighbours_, particles_.position, particles_.mass,
+                                          particles_.density, particles_.kind,
+                                          settings_.correction_min_reciprocal_condition, correction_matrices_);
+  }, kernel_);
+}
+
+template <int Dim>
+std::vector<double> Simulation<Dim>::vorticity() {
+  static_assert(Dim == 2, "vorticity output is 2D (a scalar) so far");
+  refresh_neighbours();  // the list may be stale after the last step's motion
+  const bool corrected = !std::holds_alternative<fluid::NoCorrection>(correction_);
+  if (corrected) compute_correction_matrices();
+  velocity_gradient_.resize(particles_.size());
+  std::visit([&](const auto& kernel) {
+    fluid::velocity_gradient<Dim>(kernel, neighbours_, particles_.position, particles_.velocity, particles_.mass,
+                                  particles_.density, particles_.kind, correction_matrices_, velocity_gradient_);
+  }, kernel_);
+  std::vector<double> omega(particles_.size());
+  fluid::vorticity_2d(velocity_gradient_, omega);
+  return omega;
 }
 
 template <int Dim>

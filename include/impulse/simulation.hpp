@@ -40,13 +40,20 @@ class Simulation {
   PassTimers& timers() { return timers_; }
   // dt of the first step, before any force acts: CFL min(h / c0, sqrt(h / |g|)).
   double initial_time_step_estimate() const;
+  // Fluid particles that used the uncorrected gradient at the last rate evaluation (Bonet-Lok
+  // matrix ill-conditioned); 0 without the correction.
+  std::int64_t correction_fallbacks() const { return correction_fallbacks_; }
+  // Vorticity of every particle now (zero for walls), s^-1; computed on demand, for output.
+  std::vector<double> vorticity();
 
  private:
   using Integrator = std::variant<integrators::PredictorCorrector, integrators::Verlet<Dim>>;
+  using Correction = std::variant<fluid::NoCorrection, fluid::CorrectViscous, fluid::CorrectAll>;
 
   void create_particles();
   void refresh_neighbours();
   void compute_rates();
+  void compute_correction_matrices();
   double next_time_step() const;
   void advance_predictor_corrector(double dt);
   void advance_verlet(integrators::Verlet<Dim>& verlet, double dt);
@@ -59,6 +66,7 @@ class Simulation {
   fluid::TaitEquationOfState eos_;
   AnyKernel<Dim> kernel_;
   fluid::AnyViscosity viscosity_;
+  Correction correction_;
   fluid::AnyDensityFilter density_filter_;
   Integrator integrator_;
 
@@ -69,6 +77,10 @@ class Simulation {
   std::vector<Vec<Dim>> acceleration_;
   std::vector<double> viscous_signal_;
   std::vector<double> scratch_;
+  std::vector<Mat<Dim>> correction_matrices_;  // L_a, only with a correction
+  std::vector<Mat<Dim>> velocity_gradient_;    // only with SPS (or for vorticity output)
+  std::vector<Mat<Dim>> sps_stress_;           // tau/rho, only with SPS
+  std::int64_t correction_fallbacks_ = 0;
 
   double time_ = 0.0;
   double last_dt_ = 0.0;

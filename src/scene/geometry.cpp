@@ -1,6 +1,10 @@
 #include "impulse/scene/geometry.hpp"
 
 #include <cmath>
+#include <limits>
+#include <string>
+
+#include "impulse/errors.hpp"
 #include <unordered_map>
 #include <unordered_set>
 
@@ -62,6 +66,23 @@ void add_layered_segment(const Point& a, const Point& b, bool solid_on_right, in
   for (int k = 0; k < layers; ++k)
     for (int i = 0; i < n; ++i)
       out.push_back(a + (i + 0.5) * spacing * t + (k + 0.5) * dp * outward);
+}
+
+double evaluate_finite(const Expression& formula, const Point& x, const std::string& file, const std::string& path) {
+  const double value = formula.evaluate({x.x(), x.y()});
+  if (!std::isfinite(value))
+    throw InputError(file, path,
+                     "the formula \"" + formula.text() + "\" gives " + std::to_string(value) + " at (" +
+                         std::to_string(x.x()) + ", " + std::to_string(x.y()) + ")");
+  return value;
+}
+
+Point initial_velocity(const FluidRegion<2>& region, const Point& x, const std::string& file) {
+  Point v = region.velocity;
+  for (int d = 0; d < 2; ++d)
+    if (region.velocity_formula[d])
+      v[d] = evaluate_finite(*region.velocity_formula[d], x, file, region.json_path + "/velocity/" + std::to_string(d));
+  return v;
 }
 
 }  // namespace
@@ -134,6 +155,9 @@ FluidPoints fluid_points(const Settings<2>& s, const std::vector<Point>& walls) 
     if (region.box) {
       lo = region.box->min;
       hi = region.box->max;
+    } else if (region.circle) {
+      lo = region.circle->center.array() - region.circle->radius;
+      hi = region.circle->center.array() + region.circle->radius;
     } else {
       lo = hi = region.polygon.front();
       for (const Point& v : region.polygon) {
@@ -152,11 +176,15 @@ FluidPoints fluid_points(const Settings<2>& s, const std::vector<Point>& walls) 
         if (x > hi.x() + eps) break;
         const Point p(x, y);
         if (x < lo.x() - eps || y < lo.y() - eps) continue;
-        if (!region.box && !point_in_polygon(p, region.polygon)) continue;
+        if (region.circle && (p - region.circle->center).norm() > region.circle->radius) continue;
+        if (!region.polygon.empty() && !point_in_polygon(p, region.polygon)) continue;
         if (!taken.insert((i << 32) ^ j).second) continue;
         if (near_wall.any_within(p, 0.5 * dp)) continue;
         out.position.push_back(p);
-        out.velocity.push_back(region.velocity);
+        out.velocity.push_back(initial_velocity(region, p, s.file));
+        out.pressure.push_back(region.pressure_formula
+                                   ? evaluate_finite(*region.pressure_formula, p, s.file, region.json_path + "/pressure")
+                                   : std::numeric_limits<double>::quiet_NaN());
       }
     }
   }

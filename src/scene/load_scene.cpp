@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <fstream>
+#include <map>
+#include <memory>
 #include <sstream>
 
 #include "impulse/scene/geometry.hpp"
@@ -46,6 +48,9 @@ void read_fluid_properties(JsonObject& root, Settings<Dim>& s) {
   JsonObject props = root.object("fluid_properties");
   s.reference_density = props.positive("density", 1000.0);
   s.gamma = props.positive("gamma", 7.0);
+  s.background_pressure = props.number("background_pressure", 0.0);
+  if (s.background_pressure < 0.0)
+    props.fail("background_pressure", "expected a pressure >= 0 Pa, found " + describe(props.at("background_pressure")));
   const json& c = props.at("sound_speed");
   if (c.is_number()) {
     s.sound_speed = props.positive("sound_speed");
@@ -63,13 +68,44 @@ void read_fluid_properties(JsonObject& root, Settings<Dim>& s) {
 }
 
 void read_viscosity(JsonObject& root, Settings<Dim>& s) {
+  s.sps.filter_width = s.particle_spacing;
   if (!root.has("viscosity")) return;
   JsonObject v = root.object("viscosity");
-  v.choice("model", {"artificial"}, "artificial");
-  s.viscosity = fluid::ViscosityModel::artificial;
+  const std::string model = v.choice("model", {"artificial", "laminar", "laminar_sps"}, "artificial");
+  s.viscosity = model == "artificial" ? fluid::ViscosityModel::artificial
+                : model == "laminar"  ? fluid::ViscosityModel::laminar
+                                      : fluid::ViscosityModel::laminar_sps;
+  // Keys that belong to another model are errors too: a setting that does nothing is a trap.
+  auto only_for = [&](const std::string& key, bool applies, const std::string& models) {
+    if (v.has(key) && !applies) v.fail(key, "applies to the " + models + " model only, not to \"" + model + "\"");
+  };
+  const bool artificial = s.viscosity == fluid::ViscosityModel::artificial;
+  const bool sps = s.viscosity == fluid::ViscosityModel::laminar_sps;
+  only_for("alpha", artificial, "\"artificial\"");
+  only_for("kinematic_viscosity", !artificial, "\"laminar\" and \"laminar_sps\"");
+  for (const char* key : {"smagorinsky_constant", "blin_constant", "filter_width"}) only_for(key, sps, "\"laminar_sps\"");
   s.artificial_alpha = v.number("alpha", 0.01);
   if (s.artificial_alpha < 0.0 || s.artificial_alpha > 1.0)
     v.fail("alpha", "expected a number in [0, 1], found " + describe(v.at("alpha")));
+  s.kinematic_viscosity = v.positive("kinematic_viscosity", 1e-6);
+  s.sps.smagorinsky = v.positive("smagorinsky_constant", 0.12);
+  s.sps.blin = v.number("blin_constant", 0.0066);
+  if (s.sps.blin < 0.0) v.fail("blin_constant", "expected a number >= 0, found " + describe(v.at("blin_constant")));
+  s.sps.filter_width = v.positive("filter_width", s.particle_spacing);
+
+  const std::string correction = v.choice("correction", {"none", "bonet_lok", "bonet_lok_all"}, "none");
+  s.correction = correction == "none"        ? fluid::CorrectionMode::none
+                 : correction == "bonet_lok" ? fluid::CorrectionMode::viscous
+                                             : fluid::CorrectionMode::all;
+  if (artificial && s.correction == fluid::CorrectionMode::viscous)
+    v.fail("correction", "\"bonet_lok\" corrects the laminar and SPS viscous terms, which the \"artificial\" model "
+                         "does not have; use \"bonet_lok_all\" to correct every gradient, or a laminar model");
+  only_for("correction_min_reciprocal_condition", s.correction != fluid::CorrectionMode::none,
+           "corrected (\"correction\": \"bonet_lok\" or \"bonet_lok_all\")");
+  s.correction_min_reciprocal_condition = v.number("correction_min_reciprocal_condition", 0.1);
+  if (s.correction_min_reciprocal_condition < 0.0 || s.correction_min_reciprocal_condition >= 1.0)
+    v.fail("correction_min_reciprocal_condition",
+           "expected a number in [0, 1), found " + describe(v.at("correction_min_reciprocal_condition")));
   v.finish();
 }
 
@@ -95,6 +131,42 @@ void read_time(JsonObject& root, Settings<Dim>& s) {
   t.finish();
 }
 
+std::map<std::string, double> read_constants(JsonObject c) {
+  std::map<std::string, double> constants;
+  // Every key of the object is a constant's name: mark them all as known by reading them.
+  for (const auto& [name, value] : c.raw().items()) constants[name] = c.number(name);
+  c.finish();
+  return constants;
+}
+
+scene::SharedExpression read_formula(const json& value, const std::string& path, const std::string& file,
+                                     const std::map<std::string, double>& constants) {
+  if (value.is_number())
+    return std::make_shared<scene::Expression>(value.dump(), std::vector<std::string>{"x", "y"}, constants, file, path);
+  if (!value.is_string()) throw InputError(file, path, "expected a number or a formula of x and y, found " + describe(value));
+  return std::make_shared<scene::Expression>(value.get<std::string>(), std::vector<std::string>{"x", "y"}, constants,
+                                             file, path);
+}
+
+scene::SharedExpression read_formula(JsonObject& o, const std::string& key, const std::map<std::string, double>& constants) {
+  return read_formula(o.at(key), o.path_of(key), o.file(), constants);
+}
+
+// [u, v] with each component a number or a formula of x and y (m/s).
+void read_velocity(const json& value, const std::string& path, const std::string& file,
+                   const std::map<std::string, double>& constants, FluidRegion<Dim>& region) {
+  if (!value.is_array() || value.size() != Dim)
+    throw InputError(file, path, "expected [u, v], each a number or a formula of x and y, found " + describe(value));
+  for (int d = 0; d < Dim; ++d) {
+    const json& c = value[static_cast<std::size_t>(d)];
+    const std::string at = path + "/" + std::to_string(d);
+    if (c.is_number())
+      region.velocity[d] = scene::as_number(c, at, file);
+    else
+      region.velocity_formula[d] = read_formula(c, at, file, constants);
+  }
+}
+
 void read_fluid(JsonObject& root, Settings<Dim>& s) {
   const json& list = root.at("fluid");
   const std::string path = root.path_of("fluid");
@@ -104,9 +176,17 @@ void read_fluid(JsonObject& root, Settings<Dim>& s) {
     JsonObject o(list[k], path + "/" + std::to_string(k), s.file);
     FluidRegion<Dim> region;
     region.json_path = o.path();
-    if (o.has("box") == o.has("polygon"))
-      throw InputError(s.file, o.path(), "expected exactly one of \"box\" or \"polygon\", found " + describe(list[k]));
-    if (o.has("box")) {
+    if (int(o.has("box")) + int(o.has("polygon")) + int(o.has("circle")) != 1)
+      throw InputError(s.file, o.path(),
+                       "expected exactly one of \"box\", \"circle\" or \"polygon\", found " + describe(list[k]));
+    if (o.has("circle")) {
+      JsonObject c = o.object("circle");
+      region.circle = Circle<Dim>{scene::as_vector<Dim>(c.at("center"), c.path_of("center"), s.file), c.positive("radius")};
+      c.finish();
+      const Vec<Dim> r = Vec<Dim>::Constant(region.circle->radius);
+      if (!s.domain.contains(region.circle->center - r) || !s.domain.contains(region.circle->center + r))
+        throw InputError(s.file, o.path_of("circle"), "fluid region lies (partly) outside the domain");
+    } else if (o.has("box")) {
       region.box = read_box(o, "box");
       if (!s.domain.contains(region.box->min) || !s.domain.contains(region.box->max))
         throw InputError(s.file, o.path_of("box"), "fluid region lies (partly) outside the domain");
@@ -118,7 +198,10 @@ void read_fluid(JsonObject& root, Settings<Dim>& s) {
       if (scene::polygon_self_intersects(region.polygon))
         throw InputError(s.file, o.path_of("polygon"), "polygon intersects itself");
     }
-    if (o.has("velocity")) region.velocity = scene::as_vector<Dim>(o.at("velocity"), o.path_of("velocity"), s.file);
+    std::map<std::string, double> constants;
+    if (o.has("constants")) constants = read_constants(o.object("constants"));
+    if (o.has("velocity")) read_velocity(o.at("velocity"), o.path_of("velocity"), s.file, constants, region);
+    if (o.has("pressure")) region.pressure_formula = read_formula(o, "pressure", constants);
     o.finish();
     s.fluid.push_back(std::move(region));
   }
@@ -158,14 +241,16 @@ void read_output(JsonObject& root, Settings<Dim>& s) {
     s.output.velocity = s.output.pressure = s.output.density = s.output.id = false;
     for (std::size_t k = 0; k < fields.size(); ++k) {
       const std::string name = fields[k].is_string() ? fields[k].get<std::string>() : "";
-      bool* flag = name == "velocity" ? &s.output.velocity
-                   : name == "pressure" ? &s.output.pressure
-                   : name == "density"  ? &s.output.density
-                   : name == "id"       ? &s.output.id
-                                        : nullptr;
+      bool* flag = name == "velocity"    ? &s.output.velocity
+                   : name == "pressure"  ? &s.output.pressure
+                   : name == "density"   ? &s.output.density
+                   : name == "id"        ? &s.output.id
+                   : name == "vorticity" ? &s.output.vorticity
+                                         : nullptr;
       if (!flag)
         throw InputError(s.file, o.path_of("fields") + "/" + std::to_string(k),
-                         "expected one of \"velocity\", \"pressure\", \"density\", \"id\", found " + describe(fields[k]));
+                         "expected one of \"velocity\", \"pressure\", \"density\", \"id\", \"vorticity\", found " +
+                             describe(fields[k]));
       *flag = true;
     }
   }

@@ -1,5 +1,7 @@
 #pragma once
-// Tait equation of state, paper eq. (9): P = B [(rho/rho0)^gamma - 1], B = c0^2 rho0 / gamma.
+// Tait equation of state, paper eq. (9): P = B [(rho/rho0)^gamma - 1] + P_b, B = c0^2 rho0 / gamma.
+// The background pressure P_b (default 0) keeps a confined flow without a free surface away
+// from negative pressure (e.g. the Taylor-Green vortex).
 #include <cmath>
 #include <cstdint>
 #include <span>
@@ -10,11 +12,12 @@ struct TaitEquationOfState {
   double reference_density;  // rho0, kg/m^3
   double sound_speed;        // c0, m/s, at rho0
   double gamma = 7.0;
+  double background_pressure = 0.0;  // P_b, Pa
 
   double stiffness() const { return sound_speed * sound_speed * reference_density / gamma; }  // B, Pa
 
   double pressure(double density) const {
-    return stiffness() * (std::pow(density / reference_density, gamma) - 1.0);
+    return stiffness() * (std::pow(density / reference_density, gamma) - 1.0) + background_pressure;
   }
   // c = sqrt(dP/drho) = c0 (rho/rho0)^((gamma-1)/2)
   double local_sound_speed(double density) const {
@@ -22,7 +25,7 @@ struct TaitEquationOfState {
   }
   // The density at which the fluid has pressure p (the EOS inverted).
   double density_at(double p) const {
-    return reference_density * std::pow(1.0 + p / stiffness(), 1.0 / gamma);
+    return reference_density * std::pow(1.0 + (p - background_pressure) / stiffness(), 1.0 / gamma);
   }
 };
 
@@ -36,7 +39,7 @@ inline void apply_equation_of_state(const TaitEquationOfState& eos, std::span<co
   for (std::int64_t i = 0; i < n; ++i) {
     const double ratio = density[i] / rho0;
     const double ratio_gamma_minus_1 = std::pow(ratio, eos.gamma - 1.0);
-    pressure[i] = B * (ratio_gamma_minus_1 * ratio - 1.0);
+    pressure[i] = B * (ratio_gamma_minus_1 * ratio - 1.0) + eos.background_pressure;
     sound_speed[i] = eos.sound_speed * std::sqrt(ratio_gamma_minus_1);
   }
 }

@@ -8,7 +8,7 @@ template <int Dim>
 struct Pair {
   Vec<Dim> r_ab;        // r_a - r_b
   Vec<Dim> v_ab;        // v_a - v_b
-  Vec<Dim> grad_w;      // grad_a W_ab
+  Vec<Dim> grad_w;      // grad_a W_ab as the viscous terms see it (Bonet-Lok corrected when on)
   double r2;            // |r_ab|^2
   double density_a, density_b;
   double sound_speed_a, sound_speed_b;

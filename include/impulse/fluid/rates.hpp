@@ -1,11 +1,12 @@
 #pragma once
 // The pair pass of WCSPH: density rate (continuity, paper eq. 6) and acceleration (momentum,
-// paper eq. 5: pressure, viscosity, gravity) of every particle, in one sweep over the
-// neighbour list so each pair's kernel gradient is computed once.
+// paper eqs. 5 and 11: pressure, viscosity, SPS stress, gravity) of every particle, in one
+// sweep over the neighbour list so each pair's kernel gradient is computed once.
 //
 // Gather form: particle a sums over its neighbours b and writes only its own entries, so the
-// pass needs no atomics and gives the same bits for any thread count. Pair terms are
-// antisymmetric in a and b, so total linear momentum is conserved to round-off.
+// pass needs no atomics and gives the same bits for any thread count. Without the Bonet-Lok
+// correction the pair terms are antisymmetric in a and b, so total linear momentum is
+// conserved to round-off; the correction (L_a differs from L_b) gives that up, as the paper says.
 //
 // Dynamic boundary particles (Crespo et al. 2007; ERRATA item 7) take part as neighbours
 // like fluid; their own density rate sums over fluid neighbours only (a fixed wall has no
@@ -15,8 +16,10 @@
 #include <cstdint>
 #include <span>
 
-#include "impulse/kernels.hpp"
+#include "impulse/fluid/bonet_lok.hpp"
 #include "impulse/fluid/pair.hpp"
+#include "impulse/fluid/viscosity.hpp"
+#include "impulse/kernels.hpp"
 #include "impulse/neighbours/neighbour_list.hpp"
 #include "impulse/particles.hpp"
 
@@ -31,6 +34,8 @@ struct RatesInput {
   std::span<const double> sound_speed;
   std::span<const double> mass;
   std::span<const Kind> kind;
+  std::span<const Mat<Dim>> correction = {};          // L_a, when a correction is on
+  std::span<const Mat<Dim>> sps_stress = {};          // tau/rho, when SPS is on
 };
 
 template <int Dim>
@@ -40,7 +45,27 @@ struct RatesOutput {
   std::span<double> viscous_signal;    // max_b |h v_ab.r_ab / (r_ab^2 + 0.01h^2)|, m/s (time step)
 };
 
-template <int Dim, class Kernel, class Viscosity>
+template <int Dim>
+inline Vec<Dim> viscous_acceleration(const ArtificialViscosity& model, const Pair<Dim>& p, const RatesInput<Dim>&,
+                                     std::size_t, std::size_t) {
+  return model.acceleration(p);
+}
+
+template <int Dim>
+inline Vec<Dim> viscous_acceleration(const LaminarViscosity& model, const Pair<Dim>& p, const RatesInput<Dim>&,
+                                     std::size_t, std::size_t) {
+  return model.acceleration(p);
+}
+
+// Laminar term plus the SPS stress term sum_b m_b (tau_b/rho_b^2 + tau_a/rho_a^2) . grad_a W_ab.
+template <int Dim>
+inline Vec<Dim> viscous_acceleration(const LaminarSpsViscosity& model, const Pair<Dim>& p,
+                                     const RatesInput<Dim>& in, std::size_t a, std::size_t b) {
+  const Mat<Dim> stress = in.sps_stress[b] / p.density_b + in.sps_stress[a] / p.density_a;
+  return model.laminar.acceleration(p) + p.mass_b * (stress * p.grad_w);
+}
+
+template <int Dim, class Correction, class Kernel, class Viscosity>
 void continuity_and_momentum(const Kernel& kernel, const Viscosity& viscosity,
                              const NeighbourList<Dim>& neighbours, const RatesInput<Dim>& in,
                              const Vec<Dim>& gravity, const RatesOutput<Dim>& out) {
@@ -63,15 +88,20 @@ void continuity_and_momentum(const Kernel& kernel, const Viscosity& viscosity,
       const Vec<Dim> r_ab = x_a - in.position[b];
       const double r2 = r_ab.squaredNorm();
       if (r2 >= support2) continue;
-      const double r = std::sqrt(r2);
-      Pair<Dim> pair{r_ab, v_a - in.velocity[b], kernel_gradient<Dim>(kernel, r_ab, r), r2,
-                     rho_a, in.density[b], in.sound_speed[a], in.sound_speed[b], in.mass[b]};
-      density_rate += pair.mass_b * pair.v_ab.dot(pair.grad_w);  // eq. (6)
+      const Vec<Dim> grad = kernel_gradient<Dim>(kernel, r_ab, std::sqrt(r2));
+      const double mass_b = in.mass[b];
+      const Vec<Dim> v_ab = v_a - in.velocity[b];
+      density_rate += mass_b * v_ab.dot(grad);  // eq. (6)
       if (!fluid_a) continue;
-      const double p_over_rho2_b = in.pressure[b] / (pair.density_b * pair.density_b);
-      acceleration -= pair.mass_b * (p_over_rho2_a + p_over_rho2_b) * pair.grad_w;  // eq. (5)
-      acceleration += viscosity.acceleration(pair);
-      signal = std::max(signal, std::abs(h * pair.v_ab.dot(r_ab) / (r2 + eta2)));
+      Vec<Dim> grad_corrected = grad;
+      if constexpr (Correction::viscous) grad_corrected = in.correction[a] * grad;
+      const double rho_b = in.density[b];
+      const double p_over_rho2_b = in.pressure[b] / (rho_b * rho_b);
+      const Vec<Dim>& grad_pressure = Correction::pressure ? grad_corrected : grad;
+      acceleration -= mass_b * (p_over_rho2_a + p_over_rho2_b) * grad_pressure;  // eq. (5)
+      const Pair<Dim> pair{r_ab, v_ab, grad_corrected, r2, rho_a, rho_b, in.sound_speed[a], in.sound_speed[b], mass_b};
+      acceleration += viscous_acceleration(viscosity, pair, in, static_cast<std::size_t>(a), b);
+      signal = std::max(signal, std::abs(h * v_ab.dot(r_ab) / (r2 + eta2)));
     }
     out.density_rate[a] = density_rate;
     out.acceleration[a] = fluid_a ? Vec<Dim>(acceleration + gravity) : Vec<Dim>::Zero();

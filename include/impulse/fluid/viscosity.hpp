@@ -3,11 +3,13 @@
 #include <variant>
 
 #include "impulse/fluid/artificial_viscosity.hpp"
+#include "impulse/fluid/laminar_viscosity.hpp"
+#include "impulse/fluid/sps_turbulence.hpp"
 
 namespace impulse::fluid {
 
-enum class ViscosityModel { artificial };
+enum class ViscosityModel { artificial, laminar, laminar_sps };
 
-using AnyViscosity = std::variant<ArtificialViscosity>;
+using AnyViscosity = std::variant<ArtificialViscosity, LaminarViscosity, LaminarSpsViscosity>;
 
 }  // namespace impulse::fluid

@@ -19,6 +19,7 @@ bool polygon_self_intersects(const std::vector<Point>& polygon);
 struct FluidPoints {
   std::vector<Point> position;
   std::vector<Point> velocity;
+  std::vector<double> pressure;  // initial pressure, Pa; NaN where the region gives none (hydrostatic)
 };
 FluidPoints fluid_points(const Settings<2>& settings, const std::vector<Point>& walls);
 

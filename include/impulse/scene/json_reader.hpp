@@ -41,6 +41,7 @@ class JsonObject {
   void finish() const;  // unknown keys are errors: a typo must not pass silently
 
   const std::string& path() const { return path_; }
+  const json& raw() const { return value_; }
   const std::string& file() const { return file_; }
 
  private:

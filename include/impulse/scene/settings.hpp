@@ -1,13 +1,16 @@
 #pragma once
 // A scene after loading: every value typed, in SI units, validated, defaults filled in.
 // Produced by load_scene (scene/load_scene.hpp); docs/scene-format.md lists every key.
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "impulse/fluid/bonet_lok.hpp"
 #include "impulse/fluid/density_filter.hpp"
 #include "impulse/fluid/viscosity.hpp"
 #include "impulse/kernels.hpp"
+#include "impulse/scene/expression.hpp"
 
 namespace impulse {
 
@@ -24,11 +27,20 @@ struct Box {
 };
 
 template <int Dim>
+struct Circle {
+  Vec<Dim> center;
+  double radius;
+};
+
+template <int Dim>
 struct FluidRegion {
   std::string json_path;                  // where it was declared, for messages
-  std::optional<Box<Dim>> box;            // either a box ...
-  std::vector<Vec<Dim>> polygon;          // ... or a polygon (2D)
-  Vec<Dim> velocity = Vec<Dim>::Zero();   // initial velocity, m/s
+  std::optional<Box<Dim>> box;            // a box, a circle or a polygon (2D)
+  std::optional<Circle<Dim>> circle;
+  std::vector<Vec<Dim>> polygon;
+  Vec<Dim> velocity = Vec<Dim>::Zero();   // initial velocity, m/s, where no formula is given
+  std::array<scene::SharedExpression, Dim> velocity_formula{};  // of x, y: replaces a component
+  scene::SharedExpression pressure_formula;  // initial pressure of x, y (Pa); none: hydrostatic
 };
 
 template <int Dim>
@@ -44,6 +56,7 @@ struct OutputSettings {
   std::string directory;
   double interval = 0.0;  // s of simulated time between frames
   bool velocity = true, pressure = true, density = true, id = true;
+  bool vorticity = false;  // computed only when asked for
   bool write_boundaries = true;
 };
 
@@ -59,9 +72,14 @@ struct Settings {
   double reference_density = 1000.0;      // rho0, kg/m^3
   double sound_speed = 0.0;               // c0, m/s
   double gamma = 7.0;
+  double background_pressure = 0.0;       // Pa, added to the Tait pressure
   Vec<Dim> gravity = Vec<Dim>::Zero();    // m/s^2
   fluid::ViscosityModel viscosity = fluid::ViscosityModel::artificial;
   double artificial_alpha = 0.01;
+  double kinematic_viscosity = 1e-6;      // nu0, m^2/s (laminar, laminar_sps)
+  fluid::SpsConstants sps;                // laminar_sps; filter width defaults to dp
+  fluid::CorrectionMode correction = fluid::CorrectionMode::none;
+  double correction_min_reciprocal_condition = 0.1;  // Bonet-Lok fallback criterion
   DensityFilterType density_filter = DensityFilterType::shepard;
   int density_filter_every = 30;
   IntegratorType integrator = IntegratorType::predictor_corrector;

@@ -1,0 +1,67 @@
+#pragma once
+// Bonet & Lok (1999) kernel-gradient correction, paper eq. (13) with ERRATA item 5:
+//   M_a = sum_b (m_b/rho_b) grad_a W_ab (x) (r_b - r_a),   L_a = M_a^{-1},
+// so that sum_b V_b (f_b - f_a) L_a grad_a W_ab is exact for any linear f. The paper applies
+// L_a grad W to the viscous terms only (CorrectViscous); CorrectAll applies it to the pressure
+// gradient as well, for comparison. Where M_a is ill-conditioned (free surface, corners, few
+// neighbours) L_a falls back to the identity: when sigma_min/sigma_max of M_a is below the
+// scene's /viscosity/correction_min_reciprocal_condition.
+#include <Eigen/LU>
+#include <Eigen/SVD>
+
+#include <cmath>
+#include <cstdint>
+#include <span>
+
+#include "impulse/kernels.hpp"
+#include "impulse/neighbours/neighbour_list.hpp"
+#include "impulse/particles.hpp"
+
+namespace impulse::fluid {
+
+enum class CorrectionMode { none, viscous, all };
+
+// Correction policies: compile-time switches of the pair pass.
+struct NoCorrection {
+  static constexpr bool viscous = false, pressure = false;
+};
+struct CorrectViscous {
+  static constexpr bool viscous = true, pressure = false;
+};
+struct CorrectAll {
+  static constexpr bool viscous = true, pressure = true;
+};
+
+// Pass: L_a for every particle (identity for walls and where ill-conditioned). Returns the
+// number of fluid particles that fell back to the uncorrected gradient.
+template <int Dim, class Kernel>
+std::int64_t bonet_lok_matrices(const Kernel& kernel, const NeighbourList<Dim>& neighbours,
+                                std::span<const Vec<Dim>> position, std::span<const double> mass,
+                                std::span<const double> density, std::span<const Kind> kind,
+                                double min_reciprocal_condition, std::span<Mat<Dim>> correction) {
+  const double support2 = kernel.support_radius() * kernel.support_radius();
+  const auto n = static_cast<std::int64_t>(position.size());
+  std::int64_t fallbacks = 0;
+#pragma omp parallel for reduction(+ : fallbacks) schedule(static)
+  for (std::int64_t a = 0; a < n; ++a) {
+    correction[a].setIdentity();
+    if (kind[a] != Kind::fluid) continue;
+    Mat<Dim> M = Mat<Dim>::Zero();
+    for (std::uint32_t b : neighbours.of(static_cast<std::size_t>(a))) {
+      const Vec<Dim> r_ab = position[a] - position[b];
+      const double r2 = r_ab.squaredNorm();
+      if (r2 >= support2) continue;
+      const Vec<Dim> grad = kernel_gradient<Dim>(kernel, r_ab, std::sqrt(r2));
+      M -= (mass[b] / density[b]) * grad * r_ab.transpose();  // grad (x) (r_b - r_a)
+    }
+    const auto sigma = Eigen::JacobiSVD<Mat<Dim>>(M).singularValues();
+    const double reciprocal_condition = sigma[0] > 0.0 ? sigma[Dim - 1] / sigma[0] : 0.0;
+    if (reciprocal_condition >= min_reciprocal_condition && std::isfinite(reciprocal_condition))
+      correction[a] = M.inverse();
+    else
+      ++fallbacks;
+  }
+  return fallbacks;
+}
+
+}  // namespace impulse::fluid

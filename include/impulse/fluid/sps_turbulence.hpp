@@ -1,0 +1,51 @@
+#pragma once
+// Sub-particle-scale (SPS) turbulence of Dalrymple & Rogers (2006), paper eqs. (10)-(11) with
+// ERRATA item 4: a Smagorinsky eddy viscosity from the SPH strain rate,
+//   S = (grad v + grad v^T)/2,  |S| = (2 S:S)^(1/2),  nu_t = (C_s Delta)^2 |S|,
+//   tau/rho = 2 nu_t S - (2/3) C_I Delta^2 |S|^2 I,
+// (the SPS kinetic energy k of the erratum's -(2/3) k I is modelled by the C_I term, as in
+// SPHysics) and the stress enters the momentum equation as
+//   sum_b m_b (tau_b/rho_b^2 + tau_a/rho_a^2) . grad_a W_ab,
+// on top of the laminar term.
+#include <cmath>
+#include <cstdint>
+#include <span>
+
+#include "impulse/fluid/laminar_viscosity.hpp"
+#include "impulse/particles.hpp"
+
+namespace impulse::fluid {
+
+struct SpsConstants {
+  double smagorinsky = 0.12;  // C_s
+  double blin = 0.0066;       // C_I
+  double filter_width = 0.0;  // Delta, m (the particle spacing)
+};
+
+struct LaminarSpsViscosity {
+  static constexpr const char* name = "laminar_sps";
+  LaminarViscosity laminar;
+  SpsConstants sps;
+};
+
+// Pass: tau/rho of every fluid particle from its velocity gradient (zero for walls).
+template <int Dim>
+void sps_stress(const SpsConstants& c, std::span<const Kind> kind, std::span<const Mat<Dim>> velocity_gradient,
+                std::span<Mat<Dim>> stress_over_density) {
+  const double smagorinsky2 = (c.smagorinsky * c.filter_width) * (c.smagorinsky * c.filter_width);
+  const double isotropic = 2.0 / 3.0 * c.blin * c.filter_width * c.filter_width;
+  const auto n = static_cast<std::int64_t>(kind.size());
+#pragma omp parallel for schedule(static)
+  for (std::int64_t a = 0; a < n; ++a) {
+    if (kind[a] != Kind::fluid) {
+      stress_over_density[a].setZero();
+      continue;
+    }
+    const Mat<Dim> S = 0.5 * (velocity_gradient[a] + velocity_gradient[a].transpose());
+    const double S_norm2 = 2.0 * S.squaredNorm();  // |S|^2 = 2 S:S
+    const double eddy_viscosity = smagorinsky2 * std::sqrt(S_norm2);
+    stress_over_density[a] = 2.0 * eddy_viscosity * S - isotropic * S_norm2 * Mat<Dim>::Identity();
+  }
+}
+
+}  // namespace impulse::fluid

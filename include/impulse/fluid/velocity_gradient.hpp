@@ -1,0 +1,47 @@
+#pragma once
+// SPH velocity gradient, (grad v)_a = sum_b V_b (v_b - v_a) (x) (L_a grad_a W_ab), with L_a the
+// Bonet-Lok matrix when the correction is on (exact for linear fields) and the identity
+// otherwise. It feeds the SPS strain rate and the vorticity, omega = dv/dx - du/dy (2D).
+#include <cmath>
+#include <cstdint>
+#include <span>
+
+#include "impulse/kernels.hpp"
+#include "impulse/neighbours/neighbour_list.hpp"
+#include "impulse/particles.hpp"
+
+namespace impulse::fluid {
+
+// Pass: the velocity gradient of every fluid particle (zero for walls). An empty `correction`
+// means uncorrected.
+template <int Dim, class Kernel>
+void velocity_gradient(const Kernel& kernel, const NeighbourList<Dim>& neighbours, std::span<const Vec<Dim>> position,
+                       std::span<const Vec<Dim>> velocity, std::span<const double> mass,
+                       std::span<const double> density, std::span<const Kind> kind,
+                       std::span<const Mat<Dim>> correction, std::span<Mat<Dim>> gradient) {
+  const double support2 = kernel.support_radius() * kernel.support_radius();
+  const bool corrected = !correction.empty();
+  const auto n = static_cast<std::int64_t>(position.size());
+#pragma omp parallel for schedule(static)
+  for (std::int64_t a = 0; a < n; ++a) {
+    Mat<Dim> G = Mat<Dim>::Zero();
+    if (kind[a] == Kind::fluid) {
+      for (std::uint32_t b : neighbours.of(static_cast<std::size_t>(a))) {
+        const Vec<Dim> r_ab = position[a] - position[b];
+        const double r2 = r_ab.squaredNorm();
+        if (r2 >= support2) continue;
+        const Vec<Dim> grad = kernel_gradient<Dim>(kernel, r_ab, std::sqrt(r2));
+        G += (mass[b] / density[b]) * (velocity[b] - velocity[a]) * grad.transpose();
+      }
+      if (corrected) G = G * correction[a].transpose();  // sum V dv (L grad)^T
+    }
+    gradient[a] = G;
+  }
+}
+
+// Pass: 2D vorticity from the velocity gradient.
+inline void vorticity_2d(std::span<const Mat<2>> gradient, std::span<double> vorticity) {
+  for (std::size_t a = 0; a < gradient.size(); ++a) vorticity[a] = gradient[a](1, 0) - gradient[a](0, 1);
+}
+
+}  // namespace impulse::fluid
