@@ -27,10 +27,11 @@ class OutputSeries {
         boundary_(directory + "/boundary.pvd"),
         diagnostics_(directory + "/diagnostics.csv") {}
 
-  void write(const Simulation<2>& sim) {
+  void write(Simulation<2>& sim) {
+    const std::vector<double> vorticity = settings_.vorticity ? sim.vorticity() : std::vector<double>{};
     char name[64];
     std::snprintf(name, sizeof name, "fluid_%06d.vtp", frame_);
-    output::write_particles_vtp(directory_ + "/" + name, sim.particles(), Kind::fluid, settings_);
+    output::write_particles_vtp(directory_ + "/" + name, sim.particles(), Kind::fluid, settings_, vorticity);
     fluid_.add(sim.time(), name);
     if (settings_.write_boundaries) {
       std::snprintf(name, sizeof name, "boundary_%06d.vtp", frame_);
@@ -38,7 +39,7 @@ class OutputSeries {
       boundary_.add(sim.time(), name);
     }
     diagnostics_.write({sim.time(), sim.last_time_step(), sim.step_count(), sim.particles().size(),
-                        sim.removed_particles(),
+                        sim.removed_particles(), sim.correction_fallbacks(),
                         diagnostics::measure_fluid(sim.particles(), sim.settings().gravity,
                                                    sim.settings().reference_density)});
     ++frame_;

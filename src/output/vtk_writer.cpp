@@ -18,11 +18,14 @@
 
 namespace impulse::output {
 
-void write_particles_vtp(const std::string& path, const ParticleSet<2>& p, Kind kind, const OutputSettings& fields) {
+void write_particles_vtp(const std::string& path, const ParticleSet<2>& p, Kind kind, const OutputSettings& fields,
+                         std::span<const double> vorticity) {
+  const bool with_vorticity = fields.vorticity && vorticity.size() == p.size();
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
   vtkNew<vtkCellArray> vertices;
-  vtkNew<vtkDoubleArray> velocity, pressure, density;
+  vtkNew<vtkDoubleArray> velocity, pressure, density, omega;
+  omega->SetName("vorticity");
   vtkNew<vtkTypeInt64Array> id;
   velocity->SetName("velocity");
   velocity->SetNumberOfComponents(3);
@@ -37,6 +40,7 @@ void write_particles_vtp(const std::string& path, const ParticleSet<2>& p, Kind 
     if (fields.pressure) pressure->InsertNextValue(p.pressure[i]);
     if (fields.density) density->InsertNextValue(p.density[i]);
     if (fields.id) id->InsertNextValue(p.id[i]);
+    if (with_vorticity) omega->InsertNextValue(vorticity[i]);
   }
   vtkNew<vtkPolyData> poly;
   poly->SetPoints(points);
@@ -45,6 +49,7 @@ void write_particles_vtp(const std::string& path, const ParticleSet<2>& p, Kind 
   if (fields.pressure) poly->GetPointData()->AddArray(pressure);
   if (fields.density) poly->GetPointData()->AddArray(density);
   if (fields.id) poly->GetPointData()->AddArray(id);
+  if (with_vorticity) poly->GetPointData()->AddArray(omega);
   if (fields.velocity) poly->GetPointData()->SetActiveVectors("velocity");
 
   vtkNew<vtkXMLPolyDataWriter> writer;

@@ -15,6 +15,8 @@ struct Conservation {
   double potential_energy = 0.0;  // J, -sum m g.x (zero at the origin)
   Vec<Dim> momentum = Vec<Dim>::Zero();  // kg m/s
   double angular_momentum = 0.0;  // kg m^2/s, z component about the origin (2D)
+  double angular_momentum_about_centre = 0.0;  // kg m^2/s, about the fluid's centre of mass
+  Vec<Dim> centre_of_mass = Vec<Dim>::Zero();  // m
   double max_speed = 0.0;         // m/s
   double max_density_deviation = 0.0;  // max |rho/rho0 - 1|
 };

@@ -14,6 +14,7 @@ struct DiagnosticsRow {
   std::int64_t step = 0;
   std::size_t particles = 0;
   std::int64_t removed = 0;
+  std::int64_t correction_fallbacks = 0;
   diagnostics::Conservation<2> fluid;
 };
 

@@ -2,6 +2,7 @@
 // ParaView output: one VTK XML PolyData file (.vtp, binary appended, zlib-compressed) per
 // output time and particle kind, with one vertex cell per point so ParaView draws the points
 // on Apply, and a .pvd collection per kind that opens the whole run as a time series.
+#include <span>
 #include <string>
 #include <utility>
 #include <vector>
@@ -11,9 +12,10 @@
 
 namespace impulse::output {
 
-// Writes the particles of one kind; `fields` picks the point data arrays.
+// Writes the particles of one kind; `fields` picks the point data arrays. `vorticity` (one
+// value per particle, s^-1) is written when the fields ask for it.
 void write_particles_vtp(const std::string& path, const ParticleSet<2>& particles, Kind kind,
-                         const OutputSettings& fields);
+                         const OutputSettings& fields, std::span<const double> vorticity = {});
 
 // A .pvd time collection, rewritten after every added frame so an interrupted run stays readable.
 class PvdCollection {
