@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdint>
 #include <span>
+#include <stdexcept>
 #include <vector>
 
 #include "impulse/neighbours/cell_grid.hpp"
@@ -56,7 +57,12 @@ class NeighbourList {
     const std::size_t n = position.size();
     reference_position_.assign(position.begin(), position.end());
     cell_start_.assign(grid_.cell_count() + 1, 0);
-    for (std::size_t i = 0; i < n; ++i) ++cell_start_[grid_.index(position[i]) + 1];
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::uint32_t c = grid_.index(position[i]);
+      if (i > 0 && c < grid_.index(position[i - 1]))
+        throw std::logic_error("NeighbourList::build: the particles are not in cell order (see cell_order)");
+      ++cell_start_[c + 1];
+    }
     for (std::size_t c = 1; c < cell_start_.size(); ++c) cell_start_[c] += cell_start_[c - 1];
 
     const double reach2 = (support_radius_ + skin_) * (support_radius_ + skin_);
