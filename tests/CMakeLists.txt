@@ -37,3 +37,4 @@ set_tests_properties(cli_check PROPERTIES LABELS unit
 impulse_test(dam_break_test validation validation/dam_break_test.cpp)
 impulse_test(still_water_test validation validation/still_water_test.cpp)
 impulse_test(elliptic_drop_test validation validation/elliptic_drop_test.cpp)
+impulse_test(spinning_disc_test validation validation/spinning_disc_test.cpp)
