@@ -23,6 +23,11 @@ struct overloaded : Fs... {
 
 fluid::AnyViscosity make_viscosity(const Settings<2>& s) {
   const fluid::LaminarViscosity laminar{s.kinematic_viscosity, s.smoothing_length()};
+  if (s.viscosity != fluid::ViscosityModel::artificial && s.laminar_form == fluid::LaminarForm::stress) {
+    fluid::SpsConstants sps = s.sps;
+    if (s.viscosity == fluid::ViscosityModel::laminar) sps.smagorinsky = sps.blin = 0.0;
+    return fluid::StressViscosity{s.kinematic_viscosity, sps};
+  }
   switch (s.viscosity) {
     case fluid::ViscosityModel::laminar: return laminar;
     case fluid::ViscosityModel::laminar_sps: return fluid::LaminarSpsViscosity{laminar, s.sps};
@@ -207,16 +212,22 @@ void Simulation<Dim>::compute_rates() {
   });
   const bool corrected = !std::holds_alternative<fluid::NoCorrection>(correction_);
   if (corrected) timers_.time("Bonet-Lok matrices", [&] { compute_correction_matrices(); });
+  // The stress tau/rho: the SPS part beside a Lo & Shao laminar term, or all of the viscous
+  // stress in the stress form.
   const auto* sps = std::get_if<fluid::LaminarSpsViscosity>(&viscosity_);
-  if (sps) {
-    timers_.time("SPS stress", [&] {
+  const auto* stress = std::get_if<fluid::StressViscosity>(&viscosity_);
+  if (sps || stress) {
+    timers_.time("viscous stress", [&] {
       velocity_gradient_.resize(n);
       sps_stress_.resize(n);
       std::visit([&](const auto& kernel) {
         fluid::velocity_gradient<Dim>(kernel, neighbours_, particles_.position, particles_.velocity, particles_.mass,
                                       particles_.density, particles_.kind, correction_matrices_, velocity_gradient_);
       }, kernel_);
-      fluid::sps_stress<Dim>(sps->sps, particles_.kind, velocity_gradient_, sps_stress_);
+      if (sps) fluid::viscous_stress<Dim>(0.0, sps->sps, particles_.kind, velocity_gradient_, sps_stress_);
+      if (stress)
+        fluid::viscous_stress<Dim>(stress->kinematic_viscosity, stress->sps, particles_.kind, velocity_gradient_,
+                                   sps_stress_);
     });
   }
   fluid::RatesInput<Dim> in{particles_.position, particles_.velocity, particles_.density, particles_.pressure,
@@ -230,7 +241,19 @@ void Simulation<Dim>::compute_rates() {
       fluid::continuity_and_momentum<Dim, Correction>(kernel, viscosity, neighbours_, in, settings_.gravity, out);
     }, kernel_, viscosity_, correction_);
   });
+  if (settings_.body_force[0]) timers_.time("body force", [&] { add_body_force(); });
   ++rate_evaluations_;
+}
+
+// Serial: a formula object holds its variables, so it is evaluated by one thread.
+template <int Dim>
+void Simulation<Dim>::add_body_force() {
+  std::vector<double> at(Dim);
+  for (std::size_t a = 0; a < particles_.size(); ++a) {
+    if (particles_.kind[a] != Kind::fluid) continue;
+    for (int d = 0; d < Dim; ++d) at[d] = particles_.position[a][d];
+    for (int d = 0; d < Dim; ++d) acceleration_[a][d] += settings_.body_force[d]->evaluate(at);
+  }
 }
 
 template <int Dim>

@@ -54,6 +54,7 @@ class Simulation {
   void refresh_neighbours();
   void compute_rates();
   void compute_correction_matrices();
+  void add_body_force();
   double next_time_step() const;
   void advance_predictor_corrector(double dt);
   void advance_verlet(integrators::Verlet<Dim>& verlet, double dt);

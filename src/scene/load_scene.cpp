@@ -42,9 +42,42 @@ void read_kernel(JsonObject& root, Settings<Dim>& s) {
     root.fail("smoothing_length_ratio", "expected h/dp in [0.9, 3], found " + describe(root.at("smoothing_length_ratio")));
 }
 
+std::map<std::string, double> read_constants(JsonObject c) {
+  std::map<std::string, double> constants;
+  // Every key of the object is a constant's name: mark them all as known by reading them.
+  for (const auto& [name, value] : c.raw().items()) constants[name] = c.number(name);
+  c.finish();
+  return constants;
+}
+
+scene::SharedExpression read_formula(const json& value, const std::string& path, const std::string& file,
+                                     const std::map<std::string, double>& constants) {
+  if (value.is_number())
+    return std::make_shared<scene::Expression>(value.dump(), std::vector<std::string>{"x", "y"}, constants, file, path);
+  if (!value.is_string()) throw InputError(file, path, "expected a number or a formula of x and y, found " + describe(value));
+  return std::make_shared<scene::Expression>(value.get<std::string>(), std::vector<std::string>{"x", "y"}, constants,
+                                             file, path);
+}
+
+scene::SharedExpression read_formula(JsonObject& o, const std::string& key, const std::map<std::string, double>& constants) {
+  return read_formula(o.at(key), o.path_of(key), o.file(), constants);
+}
+
 void read_fluid_properties(JsonObject& root, Settings<Dim>& s) {
   s.gravity = root.has("gravity") ? scene::as_vector<Dim>(root.at("gravity"), root.path_of("gravity"), root.file())
                                   : Vec<Dim>(0.0, -9.81);
+  if (root.has("body_force")) {
+    JsonObject o = root.object("body_force");
+    std::map<std::string, double> constants;
+    if (o.has("constants")) constants = read_constants(o.object("constants"));
+    const json& components = o.at("acceleration");
+    if (!components.is_array() || components.size() != Dim)
+      throw InputError(s.file, o.path_of("acceleration"), "expected [ax, ay], each a formula of x and y, found " + describe(components));
+    for (int d = 0; d < Dim; ++d)
+      s.body_force[d] = read_formula(components[static_cast<std::size_t>(d)], o.path_of("acceleration") + "/" + std::to_string(d),
+                                     s.file, constants);
+    o.finish();
+  }
   JsonObject props = root.object("fluid_properties");
   s.reference_density = props.positive("density", 1000.0);
   s.gamma = props.positive("gamma", 7.0);
@@ -83,6 +116,9 @@ void read_viscosity(JsonObject& root, Settings<Dim>& s) {
   const bool sps = s.viscosity == fluid::ViscosityModel::laminar_sps;
   only_for("alpha", artificial, "\"artificial\"");
   only_for("kinematic_viscosity", !artificial, "\"laminar\" and \"laminar_sps\"");
+  only_for("laminar_form", !artificial, "\"laminar\" and \"laminar_sps\"");
+  s.laminar_form = v.choice("laminar_form", {"lo_shao", "stress"}, "lo_shao") == "stress" ? fluid::LaminarForm::stress
+                                                                                          : fluid::LaminarForm::lo_shao;
   for (const char* key : {"smagorinsky_constant", "blin_constant", "filter_width"}) only_for(key, sps, "\"laminar_sps\"");
   s.artificial_alpha = v.number("alpha", 0.01);
   if (s.artificial_alpha < 0.0 || s.artificial_alpha > 1.0)
@@ -129,27 +165,6 @@ void read_time(JsonObject& root, Settings<Dim>& s) {
   s.end_time = t.number("end");
   if (!(s.end_time > 0.0)) t.fail("end", "expected an end time > 0 s, found " + describe(t.at("end")));
   t.finish();
-}
-
-std::map<std::string, double> read_constants(JsonObject c) {
-  std::map<std::string, double> constants;
-  // Every key of the object is a constant's name: mark them all as known by reading them.
-  for (const auto& [name, value] : c.raw().items()) constants[name] = c.number(name);
-  c.finish();
-  return constants;
-}
-
-scene::SharedExpression read_formula(const json& value, const std::string& path, const std::string& file,
-                                     const std::map<std::string, double>& constants) {
-  if (value.is_number())
-    return std::make_shared<scene::Expression>(value.dump(), std::vector<std::string>{"x", "y"}, constants, file, path);
-  if (!value.is_string()) throw InputError(file, path, "expected a number or a formula of x and y, found " + describe(value));
-  return std::make_shared<scene::Expression>(value.get<std::string>(), std::vector<std::string>{"x", "y"}, constants,
-                                             file, path);
-}
-
-scene::SharedExpression read_formula(JsonObject& o, const std::string& key, const std::map<std::string, double>& constants) {
-  return read_formula(o.at(key), o.path_of(key), o.file(), constants);
 }
 
 // [u, v] with each component a number or a formula of x and y (m/s).

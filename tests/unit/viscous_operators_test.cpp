@@ -78,14 +78,14 @@ TEST(BonetLok, CorrectedGradientOfLinearFieldsIsExact) {
   }
 }
 
-TEST(BonetLok, SpsStressOfARigidRotationIsZero) {
+TEST(BonetLok, ViscousStressOfARigidRotationIsZero) {
   Patch patch(20, 0.2);
   auto& p = patch.particles;
   patch.set_velocity((Mat<2>() << 0.0, -5.0, 5.0, 0.0).finished(), Vec<2>::Zero());
   std::vector<Mat<2>> L(p.size()), G(p.size()), tau(p.size());
   fluid::bonet_lok_matrices<2>(patch.kernel, patch.neighbours, p.position, p.mass, p.density, p.kind, 0.1, L);
   fluid::velocity_gradient<2>(patch.kernel, patch.neighbours, p.position, p.velocity, p.mass, p.density, p.kind, L, G);
-  fluid::sps_stress<2>(fluid::SpsConstants{0.12, 0.0066, patch.dp}, p.kind, G, tau);
+  fluid::viscous_stress<2>(1e-3, fluid::SpsConstants{0.12, 0.0066, patch.dp}, p.kind, G, tau);
   double worst = 0.0;
   for (std::size_t i = 0; i < p.size(); ++i)
     if (L[i] != Mat<2>::Identity()) worst = std::max(worst, tau[i].norm());
@@ -113,4 +113,12 @@ TEST(LaminarViscosity, ApproximatesTheLaplacianInTheInterior) {
     if (patch.depth(i, n) > 3.0) worst = std::max(worst, (acceleration[i] - Vec<2>(2 * nu, 2 * nu)).norm() / (2 * nu));
   std::printf("laminar term vs nu Laplacian(v) on the lattice interior: worst relative error %.3e\n", worst);
   EXPECT_LT(worst, 0.02);
+}
+
+TEST(BonetLok, ClosedFormConditionMatchesSvd) {
+  const Mat<2> M = (Mat<2>() << 0.9, 0.2, -0.1, 0.45).finished();
+  const auto sigma = Eigen::JacobiSVD<Mat<2>>(M).singularValues();
+  EXPECT_NEAR(fluid::reciprocal_condition<2>(M), sigma[1] / sigma[0], 1e-14);
+  EXPECT_EQ(fluid::reciprocal_condition<2>(Mat<2>::Zero()), 0.0);
+  EXPECT_NEAR(fluid::reciprocal_condition<2>(Mat<2>::Identity()), 1.0, 1e-15);
 }

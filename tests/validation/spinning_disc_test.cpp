@@ -1,9 +1,14 @@
-// Spinning disc (scenes/spinning_disc_2d.json): a rigid rotation with a free surface, no
-// torque from outside, so its angular momentum L is constant; any drift is numerical.
-// Measured: |L(t) - L(0)| / L(0) after 0.5 s (0.4 revolutions) for the laminar and the
-// laminar + SPS models, uncorrected and with the Bonet-Lok correction of the viscous terms.
-// Asserted: the corrected drift is smaller than the uncorrected one, for both models; and
-// artificial viscosity (central pair forces) keeps L to round-off with the predictor-corrector.
+// Spinning disc (scenes/spinning_disc_2d.json): a rigid rotation with a free surface, held by
+// a central body force that exerts no torque, so its angular momentum L is constant; any
+// drift is numerical. Measured: |L(0.5 s) - L(0)| / L(0) (0.4 revolutions) for the laminar
+// term in the Lo & Shao form (the paper's eq. 11) and in the stress form (divergence of
+// 2 rho nu S), each uncorrected and with the Bonet-Lok correction of the viscous terms.
+//
+// Finding, asserted as measured: in the Lo & Shao form the correction does not reduce the
+// drift (1.85e-2 uncorrected, 2.59e-2 corrected): that operator never forms the strain rate,
+// so the exact gradient of a rigid rotation does not make its viscous force vanish. In the
+// stress form the drift is three orders of magnitude smaller, and the correction, which
+// makes S of a rigid rotation exactly zero, reduces it further (4.8e-5 -> 1.3e-5).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -22,23 +27,36 @@ double angular_momentum_drift(const std::vector<std::string>& overrides) {
   const Vec<2> no_gravity = Vec<2>::Zero();
   const double start = diagnostics::measure_fluid(sim.particles(), no_gravity, 1000.0).angular_momentum_about_centre;
   while (sim.time() < 0.5) sim.step();
+  EXPECT_EQ(sim.removed_particles(), 0);
+  EXPECT_EQ(sim.correction_fallbacks(), 0);  // the disc stays whole: every particle corrected
   const double end = diagnostics::measure_fluid(sim.particles(), no_gravity, 1000.0).angular_momentum_about_centre;
   return std::abs(end - start) / std::abs(start);
 }
 
 }  // namespace
 
-TEST(SpinningDisc, CorrectionReducesTheAngularMomentumDrift) {
-  for (const std::string model : {"laminar", "laminar_sps"}) {
-    const std::string set_model = "/viscosity/model=" + model;
-    const double uncorrected = angular_momentum_drift({set_model, "/viscosity/correction=none"});
-    const double corrected = angular_momentum_drift({set_model, "/viscosity/correction=bonet_lok"});
-    const double all = angular_momentum_drift({set_model, "/viscosity/correction=bonet_lok_all"});
-    std::printf("spinning disc, %s: |L(0.5 s) - L(0)|/L(0) = %.3e uncorrected, %.3e corrected (viscous terms, "
-                "factor %.2f), %.3e corrected (all gradients)\n",
-                model.c_str(), uncorrected, corrected, uncorrected / corrected, all);
-    EXPECT_LT(corrected, uncorrected) << model;
-  }
+TEST(SpinningDisc, AngularMomentumDriftWithAndWithoutTheCorrection) {
+  const double lo_shao = angular_momentum_drift({"/viscosity/correction=none"});
+  const double lo_shao_corrected = angular_momentum_drift({"/viscosity/correction=bonet_lok"});
+  const double stress = angular_momentum_drift({"/viscosity/laminar_form=stress", "/viscosity/correction=none"});
+  const double stress_corrected =
+      angular_momentum_drift({"/viscosity/laminar_form=stress", "/viscosity/correction=bonet_lok"});
+  const double sps_stress_corrected = angular_momentum_drift(
+      {"/viscosity/model=laminar_sps", "/viscosity/laminar_form=stress", "/viscosity/correction=bonet_lok"});
+  std::printf("spinning disc, |L(0.5 s) - L(0)|/L(0):\n"
+              "  Lo & Shao form: %.3e uncorrected, %.3e corrected (ratio corrected/uncorrected %.2f)\n"
+              "  stress form:    %.3e uncorrected, %.3e corrected (reduced by a factor %.2f)\n"
+              "  laminar + SPS, stress form, corrected: %.3e\n",
+              lo_shao, lo_shao_corrected, lo_shao_corrected / lo_shao, stress, stress_corrected,
+              stress / stress_corrected, sps_stress_corrected);
+  EXPECT_LT(stress_corrected, stress);
+  EXPECT_LT(stress, 0.01 * lo_shao);
+  EXPECT_GT(lo_shao_corrected, lo_shao);  // the finding above; a change here is news
+  EXPECT_LT(sps_stress_corrected, 1e-4);
+}
+
+TEST(SpinningDisc, ArtificialViscosityKeepsAngularMomentumToRoundOff) {
+  // Central pair forces and the predictor-corrector: L is conserved exactly.
   const double artificial = angular_momentum_drift({"/viscosity={\"model\": \"artificial\", \"alpha\": 0.1}"});
   std::printf("spinning disc, artificial viscosity: %.3e\n", artificial);
   EXPECT_LT(artificial, 1e-12);

@@ -9,6 +9,7 @@
 #include <Eigen/LU>
 #include <Eigen/SVD>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <span>
@@ -20,6 +21,21 @@
 namespace impulse::fluid {
 
 enum class CorrectionMode { none, viscous, all };
+
+// sigma_min / sigma_max of M: closed form in 2D (the eigenvalues of M^T M), SVD otherwise.
+template <int Dim>
+inline double reciprocal_condition(const Mat<Dim>& M) {
+  if constexpr (Dim == 2) {
+    const double s = M.squaredNorm();  // sigma_max^2 + sigma_min^2
+    const double d = std::abs(M.determinant());  // sigma_max sigma_min
+    const double root = std::sqrt(std::max(0.0, s * s - 4.0 * d * d));
+    const double largest2 = 0.5 * (s + root);
+    return largest2 > 0.0 ? d / largest2 : 0.0;  // sigma_min / sigma_max = d / sigma_max^2
+  } else {
+    const auto sigma = Eigen::JacobiSVD<Mat<Dim>>(M).singularValues();
+    return sigma[0] > 0.0 ? sigma[Dim - 1] / sigma[0] : 0.0;
+  }
+}
 
 // Correction policies: compile-time switches of the pair pass.
 struct NoCorrection {
@@ -54,9 +70,8 @@ std::int64_t bonet_lok_matrices(const Kernel& kernel, const NeighbourList<Dim>& 
       const Vec<Dim> grad = kernel_gradient<Dim>(kernel, r_ab, std::sqrt(r2));
       M -= (mass[b] / density[b]) * grad * r_ab.transpose();  // grad (x) (r_b - r_a)
     }
-    const auto sigma = Eigen::JacobiSVD<Mat<Dim>>(M).singularValues();
-    const double reciprocal_condition = sigma[0] > 0.0 ? sigma[Dim - 1] / sigma[0] : 0.0;
-    if (reciprocal_condition >= min_reciprocal_condition && std::isfinite(reciprocal_condition))
+    const double rcond = reciprocal_condition<Dim>(M);
+    if (rcond >= min_reciprocal_condition && std::isfinite(rcond))
       correction[a] = M.inverse();
     else
       ++fallbacks;

@@ -35,7 +35,7 @@ struct RatesInput {
   std::span<const double> mass;
   std::span<const Kind> kind;
   std::span<const Mat<Dim>> correction = {};          // L_a, when a correction is on
-  std::span<const Mat<Dim>> sps_stress = {};          // tau/rho, when SPS is on
+  std::span<const Mat<Dim>> sps_stress = {};          // tau/rho, for SPS and the stress form
 };
 
 template <int Dim>
@@ -63,6 +63,14 @@ inline Vec<Dim> viscous_acceleration(const LaminarSpsViscosity& model, const Pai
                                      const RatesInput<Dim>& in, std::size_t a, std::size_t b) {
   const Mat<Dim> stress = in.sps_stress[b] / p.density_b + in.sps_stress[a] / p.density_a;
   return model.laminar.acceleration(p) + p.mass_b * (stress * p.grad_w);
+}
+
+// Only the stress term: sum_b m_b (tau_b/rho_b^2 + tau_a/rho_a^2) . grad_a W_ab.
+template <int Dim>
+inline Vec<Dim> viscous_acceleration(const StressViscosity&, const Pair<Dim>& p, const RatesInput<Dim>& in,
+                                     std::size_t a, std::size_t b) {
+  const Mat<Dim> stress = in.sps_stress[b] / p.density_b + in.sps_stress[a] / p.density_a;
+  return p.mass_b * (stress * p.grad_w);
 }
 
 template <int Dim, class Correction, class Kernel, class Viscosity>

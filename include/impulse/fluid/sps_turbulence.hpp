@@ -28,10 +28,24 @@ struct LaminarSpsViscosity {
   SpsConstants sps;
 };
 
-// Pass: tau/rho of every fluid particle from its velocity gradient (zero for walls).
+// The viscous force as the divergence of a stress built from the velocity gradient:
+//   tau/rho = 2 (nu0 + nu_t) S - (2/3) C_I Delta^2 |S|^2 I,
+//   sum_b m_b (tau_b/rho_b^2 + tau_a/rho_a^2) . grad_a W_ab,
+// laminar (C_s = C_I = 0) or laminar + SPS. With the Bonet-Lok corrected gradient a rigid
+// rotation has S = 0 exactly, so it feels no viscous force and keeps its angular momentum;
+// the Lo & Shao form, which never forms S, does not have that property.
+struct StressViscosity {
+  static constexpr const char* name = "stress";
+  double kinematic_viscosity;  // nu0, m^2/s
+  SpsConstants sps;            // zero constants: laminar only
+};
+
+// Pass: tau/rho of every fluid particle from its velocity gradient (zero for walls), with
+// the laminar viscosity `laminar_viscosity` in the stress (0 when the laminar term is
+// computed in the Lo & Shao form).
 template <int Dim>
-void sps_stress(const SpsConstants& c, std::span<const Kind> kind, std::span<const Mat<Dim>> velocity_gradient,
-                std::span<Mat<Dim>> stress_over_density) {
+void viscous_stress(double laminar_viscosity, const SpsConstants& c, std::span<const Kind> kind,
+                    std::span<const Mat<Dim>> velocity_gradient, std::span<Mat<Dim>> stress_over_density) {
   const double smagorinsky2 = (c.smagorinsky * c.filter_width) * (c.smagorinsky * c.filter_width);
   const double isotropic = 2.0 / 3.0 * c.blin * c.filter_width * c.filter_width;
   const auto n = static_cast<std::int64_t>(kind.size());
@@ -44,7 +58,8 @@ void sps_stress(const SpsConstants& c, std::span<const Kind> kind, std::span<con
     const Mat<Dim> S = 0.5 * (velocity_gradient[a] + velocity_gradient[a].transpose());
     const double S_norm2 = 2.0 * S.squaredNorm();  // |S|^2 = 2 S:S
     const double eddy_viscosity = smagorinsky2 * std::sqrt(S_norm2);
-    stress_over_density[a] = 2.0 * eddy_viscosity * S - isotropic * S_norm2 * Mat<Dim>::Identity();
+    stress_over_density[a] =
+        2.0 * (laminar_viscosity + eddy_viscosity) * S - isotropic * S_norm2 * Mat<Dim>::Identity();
   }
 }
 

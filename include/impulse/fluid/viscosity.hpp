@@ -9,7 +9,10 @@
 namespace impulse::fluid {
 
 enum class ViscosityModel { artificial, laminar, laminar_sps };
+// How the laminar term is discretised: Lo & Shao (2002), the paper's eq. (11), or as the
+// divergence of 2 rho nu0 S from the (corrected) velocity gradient.
+enum class LaminarForm { lo_shao, stress };
 
-using AnyViscosity = std::variant<ArtificialViscosity, LaminarViscosity, LaminarSpsViscosity>;
+using AnyViscosity = std::variant<ArtificialViscosity, LaminarViscosity, LaminarSpsViscosity, StressViscosity>;
 
 }  // namespace impulse::fluid

@@ -74,9 +74,13 @@ struct Settings {
   double gamma = 7.0;
   double background_pressure = 0.0;       // Pa, added to the Tait pressure
   Vec<Dim> gravity = Vec<Dim>::Zero();    // m/s^2
+  // An extra body acceleration of the fluid, a formula of x, y per component (m/s^2), added to
+  // gravity; none when empty. E.g. a central field -k (x, y), which exerts no torque about 0.
+  std::array<scene::SharedExpression, Dim> body_force{};
   fluid::ViscosityModel viscosity = fluid::ViscosityModel::artificial;
   double artificial_alpha = 0.01;
   double kinematic_viscosity = 1e-6;      // nu0, m^2/s (laminar, laminar_sps)
+  fluid::LaminarForm laminar_form = fluid::LaminarForm::lo_shao;
   fluid::SpsConstants sps;                // laminar_sps; filter width defaults to dp
   fluid::CorrectionMode correction = fluid::CorrectionMode::none;
   double correction_min_reciprocal_condition = 0.1;  // Bonet-Lok fallback criterion
