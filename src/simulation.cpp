@@ -56,6 +56,14 @@ std::variant<integrators::PredictorCorrector, integrators::Verlet<Dim>> make_int
   return integrators::PredictorCorrector{};
 }
 
+template <int Dim>
+std::variant<boundaries::OpenSpace<Dim>, boundaries::PeriodicSpace<Dim>> make_space(const Settings<Dim>& s) {
+  bool any = false;
+  for (bool p : s.periodic) any = any || p;
+  if (!any) return boundaries::OpenSpace<Dim>{};
+  return boundaries::PeriodicSpace<Dim>{s.domain.min, s.domain.max - s.domain.min, s.periodic};
+}
+
 }  // namespace
 
 template <int Dim>
@@ -65,6 +73,7 @@ Simulation<Dim>::Simulation(const Settings<Dim>& settings)
       kernel_(make_kernel<Dim>(settings.kernel, settings.smoothing_length())),
       viscosity_(make_viscosity(settings)),
       correction_(make_correction(settings)),
+      space_(make_space(settings)),
       density_filter_(make_density_filter(settings)),
       integrator_(make_integrator(settings)) {
   create_particles();
@@ -74,7 +83,14 @@ Simulation<Dim>::Simulation(const Settings<Dim>& settings)
     upper = upper.cwiseMax(x);
   }
   const double support = std::visit([](const auto& k) { return k.support_radius(); }, kernel_);
-  neighbours_ = NeighbourList<Dim>(lower, upper, support, settings_.neighbour_skin * settings_.smoothing_length());
+  const double skin = settings_.neighbour_skin * settings_.smoothing_length();
+  if (const auto* periodic = std::get_if<boundaries::PeriodicSpace<Dim>>(&space_)) {
+    for (int d = 0; d < Dim; ++d)  // the period itself, not the walls' extent
+      if (periodic->axis[d]) lower[d] = settings_.domain.min[d], upper[d] = settings_.domain.max[d];
+    neighbours_ = NeighbourList<Dim>(*periodic, lower, upper, support, skin);
+  } else {
+    neighbours_ = NeighbourList<Dim>(lower, upper, support, skin);
+  }
   fluid::apply_equation_of_state(eos_, particles_.density, particles_.pressure, particles_.sound_speed);
 }
 
@@ -155,12 +171,14 @@ void Simulation<Dim>::advance_predictor_corrector(double dt) {
     PredictorCorrector::predict<Dim>(step_start_, particles_.kind, density_rate_, acceleration_, dt,
                                      particles_.position, particles_.velocity, particles_.density);
     boundaries::clamp_wall_density(particles_.kind, eos_.reference_density, particles_.density);
+    wrap_periodic_positions();
   });
   compute_rates();  // rates at t^{n+1/2}
   timers_.time("integration", [&] {
     PredictorCorrector::correct<Dim>(step_start_, particles_.kind, density_rate_, acceleration_, dt,
                                      particles_.position, particles_.velocity, particles_.density);
     boundaries::clamp_wall_density(particles_.kind, eos_.reference_density, particles_.density);
+    wrap_periodic_positions();
   });
 }
 
@@ -170,6 +188,7 @@ void Simulation<Dim>::advance_verlet(integrators::Verlet<Dim>& verlet, double dt
     verlet.advance(step_start_, particles_.kind, density_rate_, acceleration_, dt, particles_.position,
                    particles_.velocity, particles_.density);
     boundaries::clamp_wall_density(particles_.kind, eos_.reference_density, particles_.density);
+    wrap_periodic_positions();
   });
 }
 // ---------------------------------------------------------------------------------------
@@ -194,6 +213,12 @@ void Simulation<Dim>::refresh_neighbours() {
 }
 
 template <int Dim>
+void Simulation<Dim>::wrap_periodic_positions() {
+  if (const auto* periodic = std::get_if<boundaries::PeriodicSpace<Dim>>(&space_))
+    boundaries::wrap_positions<Dim>(*periodic, particles_.kind, particles_.position);
+}
+
+template <int Dim>
 void Simulation<Dim>::permute(std::span<const std::uint32_t> order) {
   particles_.permute(order);
   if (auto* verlet = std::get_if<integrators::Verlet<Dim>>(&integrator_)) verlet->permute(order);
@@ -212,6 +237,7 @@ void Simulation<Dim>::compute_rates() {
   });
   const bool corrected = !std::holds_alternative<fluid::NoCorrection>(correction_);
   if (corrected) timers_.time("Bonet-Lok matrices", [&] { compute_correction_matrices(); });
+  const std::span<const Vec<Dim>> viscous_velocity = velocity_seen_by_viscosity();
   // The stress tau/rho: the SPS part beside a Lo & Shao laminar term, or all of the viscous
   // stress in the stress form.
   const auto* sps = std::get_if<fluid::LaminarSpsViscosity>(&viscosity_);
@@ -220,10 +246,11 @@ void Simulation<Dim>::compute_rates() {
     timers_.time("viscous stress", [&] {
       velocity_gradient_.resize(n);
       sps_stress_.resize(n);
-      std::visit([&](const auto& kernel) {
-        fluid::velocity_gradient<Dim>(kernel, neighbours_, particles_.position, particles_.velocity, particles_.mass,
-                                      particles_.density, particles_.kind, correction_matrices_, velocity_gradient_);
-      }, kernel_);
+      std::visit([&](const auto& kernel, const auto& space) {
+        fluid::velocity_gradient<Dim>(kernel, space, neighbours_, particles_.position, viscous_velocity,
+                                      particles_.mass, particles_.density, particles_.kind, correction_matrices_,
+                                      velocity_gradient_);
+      }, kernel_, space_);
       if (sps) fluid::viscous_stress<Dim>(0.0, sps->sps, particles_.kind, velocity_gradient_, sps_stress_);
       if (stress)
         fluid::viscous_stress<Dim>(stress->kinematic_viscosity, stress->sps, particles_.kind, velocity_gradient_,
@@ -231,15 +258,16 @@ void Simulation<Dim>::compute_rates() {
     });
   }
   fluid::RatesInput<Dim> in{particles_.position, particles_.velocity, particles_.density, particles_.pressure,
-                            particles_.sound_speed, particles_.mass, particles_.kind};
+                            particles_.sound_speed, particles_.mass, particles_.kind, viscous_velocity};
   in.correction = correction_matrices_;
   in.sps_stress = sps_stress_;
   const fluid::RatesOutput<Dim> out{density_rate_, acceleration_, viscous_signal_};
   timers_.time("density rate + forces", [&] {
-    std::visit([&](const auto& kernel, const auto& viscosity, const auto& correction) {
+    std::visit([&](const auto& kernel, const auto& viscosity, const auto& correction, const auto& space) {
       using Correction = std::decay_t<decltype(correction)>;
-      fluid::continuity_and_momentum<Dim, Correction>(kernel, viscosity, neighbours_, in, settings_.gravity, out);
-    }, kernel_, viscosity_, correction_);
+      fluid::continuity_and_momentum<Dim, Correction>(kernel, viscosity, space, neighbours_, in, settings_.gravity,
+                                                      out);
+    }, kernel_, viscosity_, correction_, space_);
   });
   if (settings_.body_force[0]) timers_.time("body force", [&] { add_body_force(); });
   ++rate_evaluations_;
@@ -256,14 +284,29 @@ void Simulation<Dim>::add_body_force() {
   }
 }
 
+// The walls' velocity as the viscous terms see it: mirrored through the wall (no slip at its
+// surface) when the scene asks for it, the particles' own velocity otherwise (no copy).
+template <int Dim>
+std::span<const Vec<Dim>> Simulation<Dim>::velocity_seen_by_viscosity() {
+  if (!settings_.mirrored_wall_velocity) return particles_.velocity;
+  viscous_velocity_.resize(particles_.size());
+  timers_.time("wall velocity", [&] {
+    std::visit([&](const auto& kernel, const auto& space) {
+      boundaries::mirrored_wall_velocity<Dim>(kernel, space, neighbours_, particles_.position, particles_.velocity,
+                                              particles_.kind, viscous_velocity_);
+    }, kernel_, space_);
+  });
+  return viscous_velocity_;
+}
+
 template <int Dim>
 void Simulation<Dim>::compute_correction_matrices() {
   correction_matrices_.resize(particles_.size());
-  correction_fallbacks_ = std::visit([&](const auto& kernel) {
-    return fluid::bonet_lok_matrices<Dim>(kernel, neighbours_, particles_.position, particles_.mass,
+  correction_fallbacks_ = std::visit([&](const auto& kernel, const auto& space) {
+    return fluid::bonet_lok_matrices<Dim>(kernel, space, neighbours_, particles_.position, particles_.mass,
                                           particles_.density, particles_.kind,
                                           settings_.correction_min_reciprocal_condition, correction_matrices_);
-  }, kernel_);
+  }, kernel_, space_);
 }
 
 template <int Dim>
@@ -273,10 +316,11 @@ std::vector<double> Simulation<Dim>::vorticity() {
   const bool corrected = !std::holds_alternative<fluid::NoCorrection>(correction_);
   if (corrected) compute_correction_matrices();
   velocity_gradient_.resize(particles_.size());
-  std::visit([&](const auto& kernel) {
-    fluid::velocity_gradient<Dim>(kernel, neighbours_, particles_.position, particles_.velocity, particles_.mass,
-                                  particles_.density, particles_.kind, correction_matrices_, velocity_gradient_);
-  }, kernel_);
+  std::visit([&](const auto& kernel, const auto& space) {
+    fluid::velocity_gradient<Dim>(kernel, space, neighbours_, particles_.position, particles_.velocity,
+                                  particles_.mass, particles_.density, particles_.kind, correction_matrices_,
+                                  velocity_gradient_);
+  }, kernel_, space_);
   std::vector<double> omega(particles_.size());
   fluid::vorticity_2d(velocity_gradient_, omega);
   return omega;
@@ -285,8 +329,9 @@ std::vector<double> Simulation<Dim>::vorticity() {
 template <int Dim>
 double Simulation<Dim>::next_time_step() const {
   if (settings_.fixed_time_step) return *settings_.fixed_time_step;
+  const double nu = settings_.viscosity == fluid::ViscosityModel::artificial ? 0.0 : settings_.kinematic_viscosity;
   return integrators::monaghan_kos_time_step<Dim>(settings_.cfl, settings_.smoothing_length(), particles_.kind,
-                                                  acceleration_, particles_.sound_speed, viscous_signal_);
+                                                  acceleration_, particles_.sound_speed, viscous_signal_, nu);
 }
 
 template <int Dim>
@@ -294,10 +339,10 @@ void Simulation<Dim>::filter_density_if_due() {
   const auto* shepard = std::get_if<fluid::ShepardFilter>(&density_filter_);
   if (!shepard || steps_ % shepard->every != 0) return;
   scratch_.resize(particles_.size());
-  std::visit([&](const auto& kernel) {
-    fluid::shepard_filter<Dim>(kernel, neighbours_, particles_.position, particles_.mass, particles_.kind,
+  std::visit([&](const auto& kernel, const auto& space) {
+    fluid::shepard_filter<Dim>(kernel, space, neighbours_, particles_.position, particles_.mass, particles_.kind,
                                particles_.density, scratch_);
-  }, kernel_);
+  }, kernel_, space_);
   particles_.density.swap(scratch_);
 }
 

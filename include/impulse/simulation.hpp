@@ -5,6 +5,7 @@
 #include <variant>
 #include <vector>
 
+#include "impulse/boundaries/periodic.hpp"
 #include "impulse/fluid/density_filter.hpp"
 #include "impulse/fluid/eos_tait.hpp"
 #include "impulse/fluid/viscosity.hpp"
@@ -49,12 +50,14 @@ class Simulation {
  private:
   using Integrator = std::variant<integrators::PredictorCorrector, integrators::Verlet<Dim>>;
   using Correction = std::variant<fluid::NoCorrection, fluid::CorrectViscous, fluid::CorrectAll>;
+  using Space = std::variant<boundaries::OpenSpace<Dim>, boundaries::PeriodicSpace<Dim>>;
 
   void create_particles();
   void refresh_neighbours();
   void compute_rates();
   void compute_correction_matrices();
   void add_body_force();
+  std::span<const Vec<Dim>> velocity_seen_by_viscosity();
   double next_time_step() const;
   void advance_predictor_corrector(double dt);
   void advance_verlet(integrators::Verlet<Dim>& verlet, double dt);
@@ -62,12 +65,14 @@ class Simulation {
   void remove_escaped_particles();
   void check_health(double dt);
   void permute(std::span<const std::uint32_t> order);
+  void wrap_periodic_positions();
 
   Settings<Dim> settings_;
   fluid::TaitEquationOfState eos_;
   AnyKernel<Dim> kernel_;
   fluid::AnyViscosity viscosity_;
   Correction correction_;
+  Space space_;
   fluid::AnyDensityFilter density_filter_;
   Integrator integrator_;
 
@@ -78,6 +83,7 @@ class Simulation {
   std::vector<Vec<Dim>> acceleration_;
   std::vector<double> viscous_signal_;
   std::vector<double> scratch_;
+  std::vector<Vec<Dim>> viscous_velocity_;     // only with mirrored walls; else the velocity itself
   std::vector<Mat<Dim>> correction_matrices_;  // L_a, only with a correction
   std::vector<Mat<Dim>> velocity_gradient_;    // only with SPS (or for vorticity output)
   std::vector<Mat<Dim>> sps_stress_;           // tau/rho, only with SPS

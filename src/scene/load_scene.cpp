@@ -63,6 +63,31 @@ scene::SharedExpression read_formula(JsonObject& o, const std::string& key, cons
   return read_formula(o.at(key), o.path_of(key), o.file(), constants);
 }
 
+// "periodic": ["x"] or ["x", "y"]: the period is the domain; it must hold a whole number of
+// particle spacings and at least three cells of the kernel reach.
+void read_periodic(JsonObject& root, Settings<Dim>& s) {
+  if (!root.has("periodic")) return;
+  const json& axes = root.at("periodic");
+  const std::string path = root.path_of("periodic");
+  if (!axes.is_array()) throw InputError(s.file, path, "expected an array of axis names (\"x\", \"y\"), found " + describe(axes));
+  for (std::size_t k = 0; k < axes.size(); ++k) {
+    const std::string name = axes[k].is_string() ? axes[k].get<std::string>() : "";
+    const int d = name == "x" ? 0 : name == "y" ? 1 : -1;
+    const std::string at = path + "/" + std::to_string(k);
+    if (d < 0) throw InputError(s.file, at, "expected \"x\" or \"y\", found " + describe(axes[k]));
+    const double length = s.domain.max[d] - s.domain.min[d];
+    const double cells = length / s.particle_spacing;
+    if (std::abs(cells - std::round(cells)) > 1e-6 * cells)
+      throw InputError(s.file, at, "the domain length along a periodic axis (" + std::to_string(length) +
+                                       " m) must be a whole number of particle spacings");
+    const double reach = 2.0 * s.smoothing_length() * 1.25;
+    if (length < 3.0 * reach)
+      throw InputError(s.file, at, "the domain is too short along a periodic axis: it must be at least 3 kernel "
+                                   "reaches (" + std::to_string(3.0 * reach) + " m)");
+    s.periodic[d] = true;
+  }
+}
+
 void read_fluid_properties(JsonObject& root, Settings<Dim>& s) {
   s.gravity = root.has("gravity") ? scene::as_vector<Dim>(root.at("gravity"), root.path_of("gravity"), root.file())
                                   : Vec<Dim>(0.0, -9.81);
@@ -117,6 +142,8 @@ void read_viscosity(JsonObject& root, Settings<Dim>& s) {
   only_for("alpha", artificial, "\"artificial\"");
   only_for("kinematic_viscosity", !artificial, "\"laminar\" and \"laminar_sps\"");
   only_for("laminar_form", !artificial, "\"laminar\" and \"laminar_sps\"");
+  only_for("wall_velocity", !artificial, "\"laminar\" and \"laminar_sps\"");
+  s.mirrored_wall_velocity = v.choice("wall_velocity", {"at_rest", "mirrored"}, "at_rest") == "mirrored";
   s.laminar_form = v.choice("laminar_form", {"lo_shao", "stress"}, "lo_shao") == "stress" ? fluid::LaminarForm::stress
                                                                                           : fluid::LaminarForm::lo_shao;
   for (const char* key : {"smagorinsky_constant", "blin_constant", "filter_width"}) only_for(key, sps, "\"laminar_sps\"");
@@ -235,6 +262,9 @@ void read_walls(JsonObject& root, Settings<Dim>& s) {
       throw InputError(s.file, o.path(), "expected exactly one of \"tank\" or \"polyline\", found " + describe(list[k]));
     if (o.has("tank")) {
       wall.tank = read_box(o, "tank");
+      if (s.periodic[0] || s.periodic[1])
+        throw InputError(s.file, o.path_of("tank"), "a tank has side walls, which a periodic domain cannot have; "
+                                                    "use polylines for the walls");
     } else {
       wall.polyline = scene::as_points<Dim>(o.at("polyline"), o.path_of("polyline"), s.file, 2);
       wall.solid_on_right = o.choice("solid_side", {"right", "left"}, "right") == "right";
@@ -298,6 +328,7 @@ Settings<2> parse_scene(const json& scene, const std::string& file) {
   if (dimension != 2) root.fail("dimension", "only 2D scenes are supported so far, found 3");
   s.domain = read_box(root, "domain");
   read_kernel(root, s);
+  read_periodic(root, s);
   read_fluid_properties(root, s);
   read_viscosity(root, s);
   read_density_filter(root, s);

@@ -16,6 +16,8 @@ using namespace impulse;
 
 namespace {
 
+const boundaries::OpenSpace<2> open_space;
+
 struct Patch {
   ParticleSet<2> particles;
   NeighbourList<2> neighbours;
@@ -53,7 +55,7 @@ TEST(BonetLok, CorrectedGradientOfLinearFieldsIsExact) {
   Patch patch(n, 0.2);
   auto& p = patch.particles;
   std::vector<Mat<2>> L(p.size()), G(p.size()), G_raw(p.size());
-  const auto fallbacks = fluid::bonet_lok_matrices<2>(patch.kernel, patch.neighbours, p.position, p.mass, p.density,
+  const auto fallbacks = fluid::bonet_lok_matrices<2>(patch.kernel, open_space, patch.neighbours, p.position, p.mass, p.density,
                                                       p.kind, 0.1, L);
   EXPECT_LT(fallbacks, 5);  // only the corners may be ill-conditioned
   const Mat<2> rotation = (Mat<2>() << 0.0, -3.0, 3.0, 0.0).finished();
@@ -61,8 +63,8 @@ TEST(BonetLok, CorrectedGradientOfLinearFieldsIsExact) {
   const Mat<2> stretch = (Mat<2>() << -100.0, 0.0, 0.0, 100.0).finished();
   for (const Mat<2>& field : {rotation, shear, stretch}) {
     patch.set_velocity(field, Vec<2>(0.3, -0.1));
-    fluid::velocity_gradient<2>(patch.kernel, patch.neighbours, p.position, p.velocity, p.mass, p.density, p.kind, L, G);
-    fluid::velocity_gradient<2>(patch.kernel, patch.neighbours, p.position, p.velocity, p.mass, p.density, p.kind, {},
+    fluid::velocity_gradient<2>(patch.kernel, open_space, patch.neighbours, p.position, p.velocity, p.mass, p.density, p.kind, L, G);
+    fluid::velocity_gradient<2>(patch.kernel, open_space, patch.neighbours, p.position, p.velocity, p.mass, p.density, p.kind, {},
                                 G_raw);
     double worst_corrected = 0.0, worst_raw_surface = 0.0;
     std::size_t corrected = 0;
@@ -83,8 +85,8 @@ TEST(BonetLok, ViscousStressOfARigidRotationIsZero) {
   auto& p = patch.particles;
   patch.set_velocity((Mat<2>() << 0.0, -5.0, 5.0, 0.0).finished(), Vec<2>::Zero());
   std::vector<Mat<2>> L(p.size()), G(p.size()), tau(p.size());
-  fluid::bonet_lok_matrices<2>(patch.kernel, patch.neighbours, p.position, p.mass, p.density, p.kind, 0.1, L);
-  fluid::velocity_gradient<2>(patch.kernel, patch.neighbours, p.position, p.velocity, p.mass, p.density, p.kind, L, G);
+  fluid::bonet_lok_matrices<2>(patch.kernel, open_space, patch.neighbours, p.position, p.mass, p.density, p.kind, 0.1, L);
+  fluid::velocity_gradient<2>(patch.kernel, open_space, patch.neighbours, p.position, p.velocity, p.mass, p.density, p.kind, L, G);
   fluid::viscous_stress<2>(1e-3, fluid::SpsConstants{0.12, 0.0066, patch.dp}, p.kind, G, tau);
   double worst = 0.0;
   for (std::size_t i = 0; i < p.size(); ++i)
@@ -104,8 +106,8 @@ TEST(LaminarViscosity, ApproximatesTheLaplacianInTheInterior) {
   }
   std::vector<double> drho(p.size()), signal(p.size());
   std::vector<Vec<2>> acceleration(p.size());
-  fluid::RatesInput<2> in{p.position, p.velocity, p.density, p.pressure, p.sound_speed, p.mass, p.kind};
-  fluid::continuity_and_momentum<2, fluid::NoCorrection>(patch.kernel, fluid::LaminarViscosity{nu, patch.kernel.h},
+  fluid::RatesInput<2> in{p.position, p.velocity, p.density, p.pressure, p.sound_speed, p.mass, p.kind, p.velocity};
+  fluid::continuity_and_momentum<2, fluid::NoCorrection>(patch.kernel, fluid::LaminarViscosity{nu, patch.kernel.h}, open_space,
                                                           patch.neighbours, in, Vec<2>::Zero(),
                                                           fluid::RatesOutput<2>{drho, acceleration, signal});
   double worst = 0.0;

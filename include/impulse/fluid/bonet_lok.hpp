@@ -50,8 +50,8 @@ struct CorrectAll {
 
 // Pass: L_a for every particle (identity for walls and where ill-conditioned). Returns the
 // number of fluid particles that fell back to the uncorrected gradient.
-template <int Dim, class Kernel>
-std::int64_t bonet_lok_matrices(const Kernel& kernel, const NeighbourList<Dim>& neighbours,
+template <int Dim, class Kernel, class Space>
+std::int64_t bonet_lok_matrices(const Kernel& kernel, const Space& space, const NeighbourList<Dim>& neighbours,
                                 std::span<const Vec<Dim>> position, std::span<const double> mass,
                                 std::span<const double> density, std::span<const Kind> kind,
                                 double min_reciprocal_condition, std::span<Mat<Dim>> correction) {
@@ -64,7 +64,7 @@ std::int64_t bonet_lok_matrices(const Kernel& kernel, const NeighbourList<Dim>& 
     if (kind[a] != Kind::fluid) continue;
     Mat<Dim> M = Mat<Dim>::Zero();
     for (std::uint32_t b : neighbours.of(static_cast<std::size_t>(a))) {
-      const Vec<Dim> r_ab = position[a] - position[b];
+      const Vec<Dim> r_ab = space.displacement(position[a], position[b]);
       const double r2 = r_ab.squaredNorm();
       if (r2 >= support2) continue;
       const Vec<Dim> grad = kernel_gradient<Dim>(kernel, r_ab, std::sqrt(r2));

@@ -22,8 +22,8 @@ struct ShepardFilter {
 
 using AnyDensityFilter = std::variant<NoDensityFilter, ShepardFilter>;
 
-template <int Dim, class Kernel>
-void shepard_filter(const Kernel& kernel, const NeighbourList<Dim>& neighbours,
+template <int Dim, class Kernel, class Space>
+void shepard_filter(const Kernel& kernel, const Space& space, const NeighbourList<Dim>& neighbours,
                     std::span<const Vec<Dim>> position, std::span<const double> mass,
                     std::span<const Kind> kind, std::span<const double> density,
                     std::span<double> filtered_density) {
@@ -39,7 +39,7 @@ void shepard_filter(const Kernel& kernel, const NeighbourList<Dim>& neighbours,
     double mass_sum = mass[a] * w0;
     double volume_sum = mass[a] / density[a] * w0;
     for (std::uint32_t b : neighbours.of(static_cast<std::size_t>(a))) {
-      const double r2 = (position[a] - position[b]).squaredNorm();
+      const double r2 = space.displacement(position[a], position[b]).squaredNorm();
       if (r2 >= support2) continue;
       const double w = kernel.value(std::sqrt(r2));
       mass_sum += mass[b] * w;

@@ -34,6 +34,7 @@ struct RatesInput {
   std::span<const double> sound_speed;
   std::span<const double> mass;
   std::span<const Kind> kind;
+  std::span<const Vec<Dim>> viscous_velocity;         // what the viscous terms see (walls mirrored or not)
   std::span<const Mat<Dim>> correction = {};          // L_a, when a correction is on
   std::span<const Mat<Dim>> sps_stress = {};          // tau/rho, for SPS and the stress form
 };
@@ -73,8 +74,8 @@ inline Vec<Dim> viscous_acceleration(const StressViscosity&, const Pair<Dim>& p,
   return p.mass_b * (stress * p.grad_w);
 }
 
-template <int Dim, class Correction, class Kernel, class Viscosity>
-void continuity_and_momentum(const Kernel& kernel, const Viscosity& viscosity,
+template <int Dim, class Correction, class Space, class Kernel, class Viscosity>
+void continuity_and_momentum(const Kernel& kernel, const Viscosity& viscosity, const Space& space,
                              const NeighbourList<Dim>& neighbours, const RatesInput<Dim>& in,
                              const Vec<Dim>& gravity, const RatesOutput<Dim>& out) {
   const double support2 = kernel.support_radius() * kernel.support_radius();
@@ -93,7 +94,7 @@ void continuity_and_momentum(const Kernel& kernel, const Viscosity& viscosity,
     double signal = 0.0;
     for (std::uint32_t b : neighbours.of(static_cast<std::size_t>(a))) {
       if (!fluid_a && in.kind[b] != Kind::fluid) continue;
-      const Vec<Dim> r_ab = x_a - in.position[b];
+      const Vec<Dim> r_ab = space.displacement(x_a, in.position[b]);
       const double r2 = r_ab.squaredNorm();
       if (r2 >= support2) continue;
       const Vec<Dim> grad = kernel_gradient<Dim>(kernel, r_ab, std::sqrt(r2));
@@ -107,7 +108,8 @@ void continuity_and_momentum(const Kernel& kernel, const Viscosity& viscosity,
       const double p_over_rho2_b = in.pressure[b] / (rho_b * rho_b);
       const Vec<Dim>& grad_pressure = Correction::pressure ? grad_corrected : grad;
       acceleration -= mass_b * (p_over_rho2_a + p_over_rho2_b) * grad_pressure;  // eq. (5)
-      const Pair<Dim> pair{r_ab, v_ab, grad_corrected, r2, rho_a, rho_b, in.sound_speed[a], in.sound_speed[b], mass_b};
+      const Pair<Dim> pair{r_ab, v_a - in.viscous_velocity[b], grad_corrected, r2, rho_a, rho_b,
+                           in.sound_speed[a], in.sound_speed[b], mass_b};
       acceleration += viscous_acceleration(viscosity, pair, in, static_cast<std::size_t>(a), b);
       signal = std::max(signal, std::abs(h * v_ab.dot(r_ab) / (r2 + eta2)));
     }

@@ -14,8 +14,9 @@ namespace impulse::fluid {
 
 // Pass: the velocity gradient of every fluid particle (zero for walls). An empty `correction`
 // means uncorrected.
-template <int Dim, class Kernel>
-void velocity_gradient(const Kernel& kernel, const NeighbourList<Dim>& neighbours, std::span<const Vec<Dim>> position,
+template <int Dim, class Kernel, class Space>
+void velocity_gradient(const Kernel& kernel, const Space& space, const NeighbourList<Dim>& neighbours,
+                       std::span<const Vec<Dim>> position,
                        std::span<const Vec<Dim>> velocity, std::span<const double> mass,
                        std::span<const double> density, std::span<const Kind> kind,
                        std::span<const Mat<Dim>> correction, std::span<Mat<Dim>> gradient) {
@@ -27,7 +28,7 @@ void velocity_gradient(const Kernel& kernel, const NeighbourList<Dim>& neighbour
     Mat<Dim> G = Mat<Dim>::Zero();
     if (kind[a] == Kind::fluid) {
       for (std::uint32_t b : neighbours.of(static_cast<std::size_t>(a))) {
-        const Vec<Dim> r_ab = position[a] - position[b];
+        const Vec<Dim> r_ab = space.displacement(position[a], position[b]);
         const double r2 = r_ab.squaredNorm();
         if (r2 >= support2) continue;
         const Vec<Dim> grad = kernel_gradient<Dim>(kernel, r_ab, std::sqrt(r2));

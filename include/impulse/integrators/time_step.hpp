@@ -3,6 +3,8 @@
 //   dt_f  = min_a sqrt(h / |a_a|)                      (force criterion)
 //   dt_cv = min_a h / (c_a + max_b |h v_ab.r_ab / (r_ab^2 + 0.01 h^2)|)   (sound + viscous)
 //   dt    = CFL min(dt_f, dt_cv)
+// and, with a laminar viscosity nu0, the explicit diffusion limit dt <= 0.125 h^2 / nu0
+// (Morris et al. 1997), which the Monaghan & Kos criteria do not cover.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -17,7 +19,7 @@ template <int Dim>
 double monaghan_kos_time_step(double cfl, double smoothing_length, std::span<const Kind> kind,
                               std::span<const Vec<Dim>> acceleration,
                               std::span<const double> sound_speed,
-                              std::span<const double> viscous_signal) {
+                              std::span<const double> viscous_signal, double kinematic_viscosity = 0.0) {
   double largest_force2 = 0.0;
   double largest_signal = 0.0;
   const auto n = static_cast<std::int64_t>(kind.size());
@@ -31,7 +33,8 @@ double monaghan_kos_time_step(double cfl, double smoothing_length, std::span<con
   const double inf = std::numeric_limits<double>::infinity();
   const double dt_force = largest_force2 > 0.0 ? std::sqrt(h / std::sqrt(largest_force2)) : inf;
   const double dt_sound = largest_signal > 0.0 ? h / largest_signal : inf;
-  return cfl * std::min(dt_force, dt_sound);
+  const double dt_diffusion = kinematic_viscosity > 0.0 ? 0.125 * h * h / kinematic_viscosity : inf;
+  return std::min(cfl * std::min(dt_force, dt_sound), dt_diffusion);
 }
 
 }  // namespace impulse::integrators

@@ -1,10 +1,13 @@
 #pragma once
-// A uniform grid of square (cubic) cells over a fixed box. Points outside the box are clamped
-// into the edge cells, which keeps every pair closer than one cell in adjacent cells.
+// A uniform grid of cells no smaller than `cell_size` over a fixed box. Along an open axis,
+// points outside the box are clamped into the edge cells, which keeps every pair closer than
+// one cell in adjacent cells; along a periodic axis the cells tile the period exactly and the
+// first and last cells are adjacent.
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <stdexcept>
 
 #include "impulse/vector.hpp"
 
@@ -14,16 +17,25 @@ template <int Dim>
 class CellGrid {
  public:
   CellGrid() = default;
-  CellGrid(const Vec<Dim>& lower, const Vec<Dim>& upper, double cell_size)
-      : lower_(lower), cell_size_(cell_size) {
-    for (int d = 0; d < Dim; ++d)
-      cells_[d] = std::max(1, static_cast<int>(std::ceil((upper[d] - lower[d]) / cell_size)));
+  CellGrid(const Vec<Dim>& lower, const Vec<Dim>& upper, double cell_size, std::array<bool, Dim> periodic = {})
+      : lower_(lower), periodic_(periodic) {
+    for (int d = 0; d < Dim; ++d) {
+      const double extent = upper[d] - lower[d];
+      if (periodic_[d]) {
+        cells_[d] = static_cast<int>(std::floor(extent / cell_size));
+        if (cells_[d] < 3) throw std::logic_error("CellGrid: a periodic axis needs at least 3 cells");
+        width_[d] = extent / cells_[d];
+      } else {
+        cells_[d] = std::max(1, static_cast<int>(std::ceil(extent / cell_size)));
+        width_[d] = cell_size;
+      }
+    }
   }
 
   std::array<int, Dim> coordinates(const Vec<Dim>& x) const {
     std::array<int, Dim> c;
     for (int d = 0; d < Dim; ++d) {
-      const double s = std::floor((x[d] - lower_[d]) / cell_size_);
+      const double s = std::floor((x[d] - lower_[d]) / width_[d]);
       c[d] = static_cast<int>(std::clamp(s, 0.0, static_cast<double>(cells_[d] - 1)));
     }
     return c;
@@ -43,28 +55,39 @@ class CellGrid {
     return n;
   }
 
-  // Calls fn(cell_index) for the cell of c and its neighbours (3^Dim cells, fewer at edges),
-  // in increasing index order.
+  // Calls fn(cell_index) for the cell of c and each of its neighbours once (3^Dim cells,
+  // fewer at open edges).
   template <class Fn>
   void for_each_adjacent(const std::array<int, Dim>& c, Fn&& fn) const {
+    std::array<std::array<int, 3>, Dim> around;
+    std::array<int, Dim> count;
+    for (int d = 0; d < Dim; ++d) {
+      count[d] = 0;
+      for (int k = -1; k <= 1; ++k) {
+        int v = c[d] + k;
+        if (periodic_[d])
+          v = (v + cells_[d]) % cells_[d];
+        else if (v < 0 || v >= cells_[d])
+          continue;
+        around[d][count[d]++] = v;
+      }
+    }
     if constexpr (Dim == 2) {
-      for (int y = std::max(c[1] - 1, 0); y <= std::min(c[1] + 1, cells_[1] - 1); ++y)
-        for (int x = std::max(c[0] - 1, 0); x <= std::min(c[0] + 1, cells_[0] - 1); ++x)
-          fn(index(std::array<int, Dim>{x, y}));
+      for (int j = 0; j < count[1]; ++j)
+        for (int i = 0; i < count[0]; ++i) fn(index(std::array<int, 2>{around[0][i], around[1][j]}));
     } else {
-      for (int z = std::max(c[2] - 1, 0); z <= std::min(c[2] + 1, cells_[2] - 1); ++z)
-        for (int y = std::max(c[1] - 1, 0); y <= std::min(c[1] + 1, cells_[1] - 1); ++y)
-          for (int x = std::max(c[0] - 1, 0); x <= std::min(c[0] + 1, cells_[0] - 1); ++x)
-            fn(index(std::array<int, Dim>{x, y, z}));
+      for (int k = 0; k < count[2]; ++k)
+        for (int j = 0; j < count[1]; ++j)
+          for (int i = 0; i < count[0]; ++i)
+            fn(index(std::array<int, 3>{around[0][i], around[1][j], around[2][k]}));
     }
   }
 
-  double cell_size() const { return cell_size_; }
-
  private:
   Vec<Dim> lower_ = Vec<Dim>::Zero();
-  double cell_size_ = 1.0;
+  std::array<bool, Dim> periodic_{};
   std::array<int, Dim> cells_{};
+  std::array<double, Dim> width_{};
 };
 
 }  // namespace impulse

@@ -14,6 +14,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "impulse/boundaries/periodic.hpp"
 #include "impulse/neighbours/cell_grid.hpp"
 
 namespace impulse {
@@ -24,6 +25,14 @@ class NeighbourList {
   NeighbourList() = default;
   NeighbourList(const Vec<Dim>& lower, const Vec<Dim>& upper, double support_radius, double skin)
       : grid_(lower, upper, support_radius + skin), support_radius_(support_radius), skin_(skin) {}
+  // Periodic along space.axis: the grid wraps and distances are minimum images.
+  NeighbourList(const boundaries::PeriodicSpace<Dim>& space, const Vec<Dim>& lower, const Vec<Dim>& upper,
+                double support_radius, double skin)
+      : grid_(lower, upper, support_radius + skin, space.axis),
+        support_radius_(support_radius),
+        skin_(skin),
+        periodic_(true),
+        space_(space) {}
 
   // True when some particle may have moved far enough, by the end of the coming step, to
   // reach a neighbour that is not in its list. `coming_displacement` bounds that step's motion.
@@ -33,7 +42,7 @@ class NeighbourList {
     const auto n = static_cast<std::int64_t>(position.size());
 #pragma omp parallel for reduction(max : largest) schedule(static)
     for (std::int64_t i = 0; i < n; ++i)
-      largest = std::max(largest, (position[i] - reference_position_[i]).squaredNorm());
+      largest = std::max(largest, displacement(position[i], reference_position_[i]).squaredNorm());
     return 2.0 * (std::sqrt(largest) + coming_displacement) >= skin_;
   }
 
@@ -81,7 +90,7 @@ class NeighbourList {
         const Vec<Dim> xi = position[i];
         grid_.for_each_adjacent(grid_.coordinates(xi), [&](std::uint32_t c) {
           for (std::uint32_t j = cell_start_[c]; j < cell_start_[c + 1]; ++j)
-            if (j != i && (position[j] - xi).squaredNorm() < reach2) mine.push_back(j);
+            if (j != i && displacement(position[j], xi).squaredNorm() < reach2) mine.push_back(j);
         });
         offset_[i + 1] = mine.size();  // local count for now
       }
@@ -118,6 +127,11 @@ class NeighbourList {
   const CellGrid<Dim>& grid() const { return grid_; }
 
  private:
+  // Only at build and rebuild checks: the passes get the space as a template parameter.
+  Vec<Dim> displacement(const Vec<Dim>& a, const Vec<Dim>& b) const {
+    return periodic_ ? space_.displacement(a, b) : Vec<Dim>(a - b);
+  }
+
   CellGrid<Dim> grid_;
   double support_radius_ = 0.0;
   double skin_ = 0.0;
@@ -126,6 +140,8 @@ class NeighbourList {
   std::vector<std::uint32_t> index_;
   std::vector<Vec<Dim>> reference_position_;
   std::size_t builds_ = 0;
+  bool periodic_ = false;
+  boundaries::PeriodicSpace<Dim> space_{};
 };
 
 }  // namespace impulse

@@ -66,6 +66,7 @@ struct Settings {
   std::string name;
   std::string description;
   Box<Dim> domain;
+  std::array<bool, Dim> periodic{};       // periodic along x (and y)?
   double particle_spacing = 0.0;          // dp, m
   double smoothing_length_ratio = 1.3;    // h / dp
   KernelType kernel = KernelType::quadratic;
@@ -81,6 +82,7 @@ struct Settings {
   double artificial_alpha = 0.01;
   double kinematic_viscosity = 1e-6;      // nu0, m^2/s (laminar, laminar_sps)
   fluid::LaminarForm laminar_form = fluid::LaminarForm::lo_shao;
+  bool mirrored_wall_velocity = false;    // laminar models: Adami et al. (2012) no-slip walls
   fluid::SpsConstants sps;                // laminar_sps; filter width defaults to dp
   fluid::CorrectionMode correction = fluid::CorrectionMode::none;
   double correction_min_reciprocal_condition = 0.1;  // Bonet-Lok fallback criterion
