@@ -7,6 +7,7 @@
 
 #include "impulse/boundaries/dynamic_boundary.hpp"
 #include "impulse/errors.hpp"
+#include "impulse/fluid/lo_shao_corrected.hpp"
 #include "impulse/fluid/rates.hpp"
 #include "impulse/fluid/velocity_gradient.hpp"
 #include "impulse/integrators/time_step.hpp"
@@ -236,20 +237,30 @@ void Simulation<Dim>::compute_rates() {
     fluid::apply_equation_of_state(eos_, particles_.density, particles_.pressure, particles_.sound_speed);
   });
   const bool corrected = !std::holds_alternative<fluid::NoCorrection>(correction_);
-  if (corrected) timers_.time("Bonet-Lok matrices", [&] { compute_correction_matrices(); });
   const std::span<const Vec<Dim>> viscous_velocity = velocity_seen_by_viscosity();
   // The stress tau/rho: the SPS part beside a Lo & Shao laminar term, or all of the viscous
   // stress in the stress form.
   const auto* sps = std::get_if<fluid::LaminarSpsViscosity>(&viscosity_);
   const auto* stress = std::get_if<fluid::StressViscosity>(&viscosity_);
+  // The paper's corrected Lo & Shao model computes L_a inside its own pair pass (below); an
+  // artificial viscosity with every gradient corrected needs them first.
+  const auto* lo_shao = std::get_if<fluid::LaminarViscosity>(&viscosity_);
+  if (corrected && !sps && !stress && !lo_shao)
+    timers_.time("Bonet-Lok matrices", [&] { compute_correction_matrices(); });
   if (sps || stress) {
-    timers_.time("viscous stress", [&] {
+    timers_.time(corrected ? "Bonet-Lok + viscous stress" : "viscous stress", [&] {
       velocity_gradient_.resize(n);
       sps_stress_.resize(n);
+      if (corrected) correction_matrices_.resize(n);
       std::visit([&](const auto& kernel, const auto& space) {
-        fluid::velocity_gradient<Dim>(kernel, space, neighbours_, particles_.position, viscous_velocity,
-                                      particles_.mass, particles_.density, particles_.kind, correction_matrices_,
-                                      velocity_gradient_);
+        if (corrected)
+          correction_fallbacks_ = fluid::corrected_velocity_gradient<Dim>(
+              kernel, space, neighbours_, particles_.position, viscous_velocity, particles_.mass, particles_.density,
+              particles_.kind, settings_.correction_min_reciprocal_condition, correction_matrices_,
+              velocity_gradient_);
+        else
+          fluid::velocity_gradient<Dim>(kernel, space, neighbours_, particles_.position, viscous_velocity,
+                                        particles_.mass, particles_.density, particles_.kind, {}, velocity_gradient_);
       }, kernel_, space_);
       if (sps) fluid::viscous_stress<Dim>(0.0, sps->sps, particles_.kind, velocity_gradient_, sps_stress_);
       if (stress)
@@ -262,13 +273,26 @@ void Simulation<Dim>::compute_rates() {
   in.correction = correction_matrices_;
   in.sps_stress = sps_stress_;
   const fluid::RatesOutput<Dim> out{density_rate_, acceleration_, viscous_signal_};
-  timers_.time("density rate + forces", [&] {
-    std::visit([&](const auto& kernel, const auto& viscosity, const auto& correction, const auto& space) {
-      using Correction = std::decay_t<decltype(correction)>;
-      fluid::continuity_and_momentum<Dim, Correction>(kernel, viscosity, space, neighbours_, in, settings_.gravity,
-                                                      out);
-    }, kernel_, viscosity_, correction_, space_);
-  });
+  if (corrected && lo_shao) {
+    correction_matrices_.resize(n);
+    timers_.time("density rate + forces (with Bonet-Lok)", [&] {
+      std::visit([&](const auto& kernel, const auto& correction, const auto& space) {
+        using Correction = std::decay_t<decltype(correction)>;
+        if constexpr (Correction::viscous)
+          correction_fallbacks_ = fluid::lo_shao_corrected_rates<Dim, Correction>(
+              kernel, *lo_shao, space, neighbours_, in, settings_.gravity,
+              settings_.correction_min_reciprocal_condition, correction_matrices_, out);
+      }, kernel_, correction_, space_);
+    });
+  } else {
+    timers_.time("density rate + forces", [&] {
+      std::visit([&](const auto& kernel, const auto& viscosity, const auto& correction, const auto& space) {
+        using Correction = std::decay_t<decltype(correction)>;
+        fluid::continuity_and_momentum<Dim, Correction>(kernel, viscosity, space, neighbours_, in, settings_.gravity,
+                                                        out);
+      }, kernel_, viscosity_, correction_, space_);
+    });
+  }
   if (settings_.body_force[0]) timers_.time("body force", [&] { add_body_force(); });
   ++rate_evaluations_;
 }

@@ -6,6 +6,8 @@
 #
 #   tools/bench_throughput.sh [STEPS]        fixed-step ladder (default 200 steps)
 #   tools/bench_throughput.sh --window       the first 0.1 s at dp = 0.005 m with 2 threads
+#   tools/bench_throughput.sh --viscosity [STEPS]  viscosity models and the Bonet-Lok correction,
+#                                            dp = 0.01 m, 2 threads (default 300 steps)
 set -euo pipefail
 here="$(cd "$(dirname "$0")/.." && pwd)"
 impulse="${IMPULSE:-$here/build/impulse}"
@@ -28,6 +30,24 @@ printf "%-8s %-7s %10s %8s %8s %10s %14s %14s\n" "dp_m" "threads" "particles" "s
   "particle_st/s" "part_force/s"
 if [ "${1:-}" = "--window" ]; then
   run 2 0.005 --set /time/end=0.1
+  exit 0
+fi
+if [ "${1:-}" = "--viscosity" ]; then
+  steps="${2:-300}"
+  for spec in '{"model":"artificial","alpha":0.02}' \
+              '{"model":"laminar"}' '{"model":"laminar","correction":"bonet_lok"}' \
+              '{"model":"laminar_sps"}' '{"model":"laminar_sps","correction":"bonet_lok"}' \
+              '{"model":"laminar","laminar_form":"stress"}' '{"model":"laminar","laminar_form":"stress","correction":"bonet_lok"}'; do
+    best=""
+    for repeat in 1 2 3; do  # best of three: short runs on a shared machine are noisy
+      line=$(run 2 0.01 --max-steps "$steps" --set "/viscosity=$spec")
+      wall=$(echo "$line" | awk '{print $6}')
+      if [ -z "$best" ] || awk -v a="$wall" -v b="$(echo "$best" | awk '{print $6}')" 'BEGIN {exit !(a < b)}'; then
+        best="$line"
+      fi
+    done
+    printf "%s   %s\n" "$best" "$spec"
+  done
   exit 0
 fi
 steps="${1:-200}"

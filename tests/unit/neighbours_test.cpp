@@ -74,3 +74,27 @@ TEST(NeighbourList, AsksForARebuildOnlyBeyondHalfTheSkin) {
   x.emplace_back(0.1, 0.1);
   EXPECT_TRUE(list.needs_rebuild(x, 0.0));  // a different particle count
 }
+
+TEST(NeighbourList, PeriodicMatchesBruteForceWithMinimumImages) {
+  std::mt19937 rng(13);
+  auto x = random_points(rng, 1500, 0.0, 1.0);
+  for (int i = 0; i < 60; ++i) x.emplace_back(1e-4 * i, 0.999 - 1e-4 * i);  // hugging the corner seam
+  boundaries::PeriodicSpace<2> space{Vec<2>(0, 0), Vec<2>(1, 1), {true, true}};
+  const double support = 0.06, skin = 0.01;
+  NeighbourList<2> list(space, Vec<2>(0, 0), Vec<2>(1, 1), support, skin);
+  const auto order = list.cell_order(x);
+  std::vector<Vec<2>> sorted(x.size());
+  for (std::size_t n = 0; n < order.size(); ++n) sorted[n] = x[order[n]];
+  list.build(sorted);
+  std::size_t across_seam = 0;
+  for (std::size_t i = 0; i < sorted.size(); ++i) {
+    std::set<std::uint32_t> expected, found(list.of(i).begin(), list.of(i).end());
+    for (std::size_t j = 0; j < sorted.size(); ++j) {
+      if (j == i || space.displacement(sorted[i], sorted[j]).norm() >= support + skin) continue;
+      expected.insert(static_cast<std::uint32_t>(j));
+      across_seam += (sorted[i] - sorted[j]).norm() >= support + skin;
+    }
+    EXPECT_EQ(found, expected) << "particle " << i << " at " << sorted[i].transpose();
+  }
+  EXPECT_GT(across_seam, 100u);  // the test does exercise the wrap
+}

@@ -8,6 +8,7 @@
 #include <random>
 
 #include "impulse/fluid/bonet_lok.hpp"
+#include "impulse/fluid/lo_shao_corrected.hpp"
 #include "impulse/fluid/rates.hpp"
 #include "impulse/fluid/sps_turbulence.hpp"
 #include "impulse/fluid/velocity_gradient.hpp"
@@ -124,3 +125,58 @@ TEST(BonetLok, ClosedFormConditionMatchesSvd) {
   EXPECT_EQ(fluid::reciprocal_condition<2>(Mat<2>::Zero()), 0.0);
   EXPECT_NEAR(fluid::reciprocal_condition<2>(Mat<2>::Identity()), 1.0, 1e-15);
 }
+
+TEST(BonetLok, FusedPassEqualsTheTwoPasses) {
+  Patch patch(16, 0.25);
+  auto& p = patch.particles;
+  patch.set_velocity((Mat<2>() << 1.0, -2.0, 0.5, 3.0).finished(), Vec<2>(0.1, 0.2));
+  for (std::size_t i = 0; i < p.size(); ++i) p.velocity[i] += Vec<2>(std::sin(40 * p.position[i].y()), 0.0);
+  std::vector<Mat<2>> L1(p.size()), G1(p.size()), L2(p.size()), G2(p.size());
+  const auto f1 = fluid::bonet_lok_matrices<2>(patch.kernel, open_space, patch.neighbours, p.position, p.mass,
+                                               p.density, p.kind, 0.1, L1);
+  fluid::velocity_gradient<2>(patch.kernel, open_space, patch.neighbours, p.position, p.velocity, p.mass, p.density,
+                              p.kind, L1, G1);
+  const auto f2 = fluid::corrected_velocity_gradient<2>(patch.kernel, open_space, patch.neighbours, p.position,
+                                                        p.velocity, p.mass, p.density, p.kind, 0.1, L2, G2);
+  EXPECT_EQ(f1, f2);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    EXPECT_LT((L1[i] - L2[i]).norm(), 1e-12 * L1[i].norm());
+    EXPECT_LT((G1[i] - G2[i]).norm(), 1e-10 * (1.0 + G1[i].norm()));
+  }
+}
+
+// The paper's corrected model in one sweep equals a Bonet-Lok pass followed by the generic
+// corrected pair pass.
+template <class Correction>
+void expect_fused_lo_shao_equals_two_passes() {
+  Patch patch(18, 0.2);
+  auto& p = patch.particles;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const Vec<2>& x = p.position[i];
+    p.velocity[i] = Vec<2>(std::sin(30 * x.y()), x.x() * x.x());
+    p.density[i] = 1000.0 + 5.0 * std::cos(20 * x.x());
+    p.pressure[i] = 100.0 * (p.density[i] - 1000.0);
+    p.sound_speed[i] = 20.0;
+  }
+  const std::size_t n = p.size();
+  std::vector<Mat<2>> L1(n), L2(n);
+  std::vector<double> d1(n), d2(n), s1(n), s2(n);
+  std::vector<Vec<2>> a1(n), a2(n);
+  const fluid::LaminarViscosity viscosity{1e-2, patch.kernel.h};
+  fluid::bonet_lok_matrices<2>(patch.kernel, open_space, patch.neighbours, p.position, p.mass, p.density, p.kind, 0.1, L1);
+  fluid::RatesInput<2> in{p.position, p.velocity, p.density, p.pressure, p.sound_speed, p.mass, p.kind, p.velocity};
+  in.correction = L1;
+  fluid::continuity_and_momentum<2, Correction>(patch.kernel, viscosity, open_space, patch.neighbours, in,
+                                                Vec<2>(0, -9.81), fluid::RatesOutput<2>{d1, a1, s1});
+  in.correction = {};
+  fluid::lo_shao_corrected_rates<2, Correction>(patch.kernel, viscosity, open_space, patch.neighbours, in,
+                                                Vec<2>(0, -9.81), 0.1, L2, fluid::RatesOutput<2>{d2, a2, s2});
+  for (std::size_t i = 0; i < n; ++i) {
+    EXPECT_NEAR(d1[i], d2[i], 1e-9 * (1 + std::abs(d1[i])));
+    EXPECT_LT((a1[i] - a2[i]).norm(), 1e-9 * (1 + a1[i].norm()));
+    EXPECT_LT((L1[i] - L2[i]).norm(), 1e-12);
+  }
+}
+
+TEST(LoShaoCorrected, FusedPassEqualsTwoPassesViscousOnly) { expect_fused_lo_shao_equals_two_passes<fluid::CorrectViscous>(); }
+TEST(LoShaoCorrected, FusedPassEqualsTwoPassesAllGradients) { expect_fused_lo_shao_equals_two_passes<fluid::CorrectAll>(); }

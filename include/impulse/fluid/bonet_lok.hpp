@@ -48,6 +48,18 @@ struct CorrectAll {
   static constexpr bool viscous = true, pressure = true;
 };
 
+// L_a from M_a, or the identity where M_a is ill-conditioned (returns false then).
+template <int Dim>
+inline bool invert_or_fall_back(const Mat<Dim>& M, double min_reciprocal_condition, Mat<Dim>& L) {
+  const double rcond = reciprocal_condition<Dim>(M);
+  if (rcond >= min_reciprocal_condition && std::isfinite(rcond)) {
+    L = M.inverse();
+    return true;
+  }
+  L.setIdentity();
+  return false;
+}
+
 // Pass: L_a for every particle (identity for walls and where ill-conditioned). Returns the
 // number of fluid particles that fell back to the uncorrected gradient.
 template <int Dim, class Kernel, class Space>
@@ -70,11 +82,7 @@ std::int64_t bonet_lok_matrices(const Kernel& kernel, const Space& space, const 
       const Vec<Dim> grad = kernel_gradient<Dim>(kernel, r_ab, std::sqrt(r2));
       M -= (mass[b] / density[b]) * grad * r_ab.transpose();  // grad (x) (r_b - r_a)
     }
-    const double rcond = reciprocal_condition<Dim>(M);
-    if (rcond >= min_reciprocal_condition && std::isfinite(rcond))
-      correction[a] = M.inverse();
-    else
-      ++fallbacks;
+    fallbacks += !invert_or_fall_back<Dim>(M, min_reciprocal_condition, correction[a]);
   }
   return fallbacks;
 }

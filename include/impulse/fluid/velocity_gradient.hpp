@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <span>
 
+#include "impulse/fluid/bonet_lok.hpp"
 #include "impulse/kernels.hpp"
 #include "impulse/neighbours/neighbour_list.hpp"
 #include "impulse/particles.hpp"
@@ -38,6 +39,40 @@ void velocity_gradient(const Kernel& kernel, const Space& space, const Neighbour
     }
     gradient[a] = G;
   }
+}
+
+// Pass: the Bonet-Lok matrices and the corrected velocity gradient in one sweep over the
+// neighbours (M_a and the raw gradient share every pair's kernel gradient), for the models
+// that need both. Returns the number of fluid particles that fell back to the uncorrected
+// gradient.
+template <int Dim, class Kernel, class Space>
+std::int64_t corrected_velocity_gradient(const Kernel& kernel, const Space& space,
+                                         const NeighbourList<Dim>& neighbours, std::span<const Vec<Dim>> position,
+                                         std::span<const Vec<Dim>> velocity, std::span<const double> mass,
+                                         std::span<const double> density, std::span<const Kind> kind,
+                                         double min_reciprocal_condition, std::span<Mat<Dim>> correction,
+                                         std::span<Mat<Dim>> gradient) {
+  const double support2 = kernel.support_radius() * kernel.support_radius();
+  const auto n = static_cast<std::int64_t>(position.size());
+  std::int64_t fallbacks = 0;
+#pragma omp parallel for reduction(+ : fallbacks) schedule(static)
+  for (std::int64_t a = 0; a < n; ++a) {
+    correction[a].setIdentity();
+    gradient[a].setZero();
+    if (kind[a] != Kind::fluid) continue;
+    Mat<Dim> M = Mat<Dim>::Zero(), G = Mat<Dim>::Zero();
+    for (std::uint32_t b : neighbours.of(static_cast<std::size_t>(a))) {
+      const Vec<Dim> r_ab = space.displacement(position[a], position[b]);
+      const double r2 = r_ab.squaredNorm();
+      if (r2 >= support2) continue;
+      const Vec<Dim> weighted_grad = (mass[b] / density[b]) * kernel_gradient<Dim>(kernel, r_ab, std::sqrt(r2));
+      M -= weighted_grad * r_ab.transpose();
+      G += (velocity[b] - velocity[a]) * weighted_grad.transpose();
+    }
+    fallbacks += !invert_or_fall_back<Dim>(M, min_reciprocal_condition, correction[a]);
+    gradient[a] = G * correction[a].transpose();
+  }
+  return fallbacks;
 }
 
 // Pass: 2D vorticity from the velocity gradient.

@@ -1,0 +1,84 @@
+#pragma once
+// The pair pass for the paper's corrected model: Lo & Shao laminar viscosity with the
+// Bonet-Lok gradient L_a grad_a W_ab (and, for CorrectAll, the corrected pressure gradient),
+// with L_a computed in the same sweep instead of a separate one.
+//
+// L_a is only known once all neighbours are summed, but every corrected term is linear in the
+// gradient, so the sums are kept with the gradient's components apart and contracted with L_a
+// at the end:
+//   sum_b c_ab (r_ab . L_a g_ab) v_ab = sum_jk (L_a)_jk T_jk,  T_jk = sum_b c_ab v_ab (r_ab)_j (g_ab)_k,
+//   sum_b s_ab L_a g_ab = L_a sum_b s_ab g_ab,
+// with M_a = sum_b V_b g_ab (x) (r_b - r_a) summed alongside. The result equals that of a
+// separate Bonet-Lok pass followed by the corrected pair pass, to round-off.
+#include <array>
+#include <cmath>
+#include <cstdint>
+
+#include "impulse/fluid/rates.hpp"
+
+namespace impulse::fluid {
+
+// Writes L_a to `correction` and returns the number of fallbacks (identity used).
+template <int Dim, class Correction, class Space, class Kernel>
+std::int64_t lo_shao_corrected_rates(const Kernel& kernel, const LaminarViscosity& viscosity, const Space& space,
+                                     const NeighbourList<Dim>& neighbours, const RatesInput<Dim>& in,
+                                     const Vec<Dim>& gravity, double min_reciprocal_condition,
+                                     std::span<Mat<Dim>> correction, const RatesOutput<Dim>& out) {
+  static_assert(Correction::viscous);
+  const double support2 = kernel.support_radius() * kernel.support_radius();
+  const double h = kernel.h;
+  const double eta2 = 0.01 * h * h;
+  const double four_nu = 4.0 * viscosity.kinematic_viscosity;
+  const auto n = static_cast<std::int64_t>(in.position.size());
+  std::int64_t fallbacks = 0;
+#pragma omp parallel for reduction(+ : fallbacks) schedule(static)
+  for (std::int64_t a = 0; a < n; ++a) {
+    const bool fluid_a = in.kind[a] == Kind::fluid;
+    const Vec<Dim> x_a = in.position[a];
+    const Vec<Dim> v_a = in.velocity[a];
+    const double rho_a = in.density[a];
+    const double p_over_rho2_a = in.pressure[a] / (rho_a * rho_a);
+    double density_rate = 0.0, signal = 0.0;
+    Vec<Dim> acceleration = Vec<Dim>::Zero();
+    Vec<Dim> pressure_raw = Vec<Dim>::Zero();  // CorrectAll: sum before L_a
+    Mat<Dim> M = Mat<Dim>::Zero();
+    std::array<Mat<Dim>, Dim> T{};
+    for (auto& t : T) t.setZero();
+    for (std::uint32_t b : neighbours.of(static_cast<std::size_t>(a))) {
+      if (!fluid_a && in.kind[b] != Kind::fluid) continue;
+      const Vec<Dim> r_ab = space.displacement(x_a, in.position[b]);
+      const double r2 = r_ab.squaredNorm();
+      if (r2 >= support2) continue;
+      const Vec<Dim> grad = kernel_gradient<Dim>(kernel, r_ab, std::sqrt(r2));
+      const double mass_b = in.mass[b];
+      const Vec<Dim> v_ab = v_a - in.velocity[b];
+      density_rate += mass_b * v_ab.dot(grad);  // eq. (6), uncorrected
+      if (!fluid_a) continue;
+      const double rho_b = in.density[b];
+      M -= (mass_b / rho_b) * grad * r_ab.transpose();
+      const Vec<Dim> pressure_term = -mass_b * (p_over_rho2_a + in.pressure[b] / (rho_b * rho_b)) * grad;
+      if constexpr (Correction::pressure)
+        pressure_raw += pressure_term;
+      else
+        acceleration += pressure_term;
+      const double c = mass_b * four_nu / ((rho_a + rho_b) * (r2 + eta2));
+      const Vec<Dim> viscous_v_ab = v_a - in.viscous_velocity[b];
+      const Mat<Dim> r_g = r_ab * grad.transpose();
+      for (int i = 0; i < Dim; ++i) T[i] += (c * viscous_v_ab[i]) * r_g;
+      signal = std::max(signal, std::abs(h * v_ab.dot(r_ab) / (r2 + eta2)));
+    }
+    Mat<Dim> L = Mat<Dim>::Identity();
+    if (fluid_a) {
+      fallbacks += !invert_or_fall_back<Dim>(M, min_reciprocal_condition, L);
+      for (int i = 0; i < Dim; ++i) acceleration[i] += T[i].cwiseProduct(L).sum();
+      if constexpr (Correction::pressure) acceleration += L * pressure_raw;
+    }
+    correction[a] = L;
+    out.density_rate[a] = density_rate;
+    out.acceleration[a] = fluid_a ? Vec<Dim>(acceleration + gravity) : Vec<Dim>::Zero();
+    out.viscous_signal[a] = signal;
+  }
+  return fallbacks;
+}
+
+}  // namespace impulse::fluid
