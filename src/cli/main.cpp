@@ -25,6 +25,14 @@ void print_check(const impulse::Simulation<2>& sim) {
   std::printf("dp           %.6g m, h = %.6g m (h/dp = %.3g), kernel support %.6g m\n", s.particle_spacing,
               s.smoothing_length(), s.smoothing_length_ratio, sim.neighbours().support_radius());
   std::printf("c0           %.6g m/s, rho0 = %.6g kg/m^3, gamma = %.3g\n", s.sound_speed, s.reference_density, s.gamma);
+  static const char* viscosity[] = {"artificial", "laminar", "laminar_sps"};
+  static const char* correction[] = {"none", "bonet_lok (viscous terms)", "bonet_lok_all (every gradient)"};
+  std::printf("viscosity    %s, correction %s%s\n", viscosity[static_cast<int>(s.viscosity)],
+              correction[static_cast<int>(s.correction)],
+              s.periodic[0] || s.periodic[1] ? (s.periodic[0] && s.periodic[1] ? ", periodic in x and y"
+                                                : s.periodic[0]                  ? ", periodic in x"
+                                                                                 : ", periodic in y")
+                                             : "");
   std::printf("dt estimate  %.6g s (first step), end time %.6g s, about %.3g steps\n",
               sim.initial_time_step_estimate(), s.end_time, s.end_time / sim.initial_time_step_estimate());
   std::printf("memory       about %.1f MiB\n", bytes_per_particle * static_cast<double>(p.size()) / 1048576.0);
