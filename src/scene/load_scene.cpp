@@ -339,13 +339,26 @@ Settings<2> parse_scene(const json& scene, const std::string& file) {
   read_limits(root, s);
   root.finish();
 
-  // Whole-scene checks: the lattice must resolve every fluid region.
+  // Whole-scene checks. First a bound on how many particles the lattice could make, before
+  // making them: a typo in dp must be an error, not an exhausted machine.
+  constexpr double particle_limit = 2e8;
+  const Vec<Dim> extent = s.domain.max - s.domain.min;
+  if (extent.prod() / (s.particle_spacing * s.particle_spacing) > particle_limit)
+    throw InputError(file, "/particle_spacing",
+                     "the domain would hold more than 2e8 fluid particles at particle_spacing = " +
+                         scene.at("particle_spacing").dump() + " m");
+  double wall_length = 0.0;
+  for (const auto& w : s.walls) {
+    if (w.tank) wall_length += w.layers * (2.0 * (w.tank->max - w.tank->min).sum() + 2.0 * w.layers * s.particle_spacing);
+    for (std::size_t k = 0; k + 1 < w.polyline.size(); ++k)
+      wall_length += w.layers * (w.polyline[k + 1] - w.polyline[k]).norm();
+  }
+  if (wall_length / s.particle_spacing > particle_limit)
+    throw InputError(file, "/walls", "the walls would hold more than 2e8 particles at this particle_spacing");
   const auto walls = scene::wall_points(s);
   const auto fluid = scene::fluid_points(s, walls);
   if (fluid.position.empty())
     throw InputError(file, "/fluid", "no fluid particle fits on the lattice at particle_spacing = " + scene.at("particle_spacing").dump() + " m");
-  if (fluid.position.size() > 200'000'000)
-    throw InputError(file, "/particle_spacing", "the scene would create more than 2e8 fluid particles");
   return s;
 }
 
