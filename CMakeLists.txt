@@ -49,6 +49,15 @@ add_executable(impulse_cli src/cli/main.cpp)
 set_target_properties(impulse_cli PROPERTIES OUTPUT_NAME impulse)
 target_link_libraries(impulse_cli PRIVATE impulse CLI11::CLI11 impulse_warnings)
 
+# Micro-benchmarks of the hot passes (tools/bench/): measured, never part of the tests.
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  add_executable(impulse_microbench tools/bench/microbench.cpp)
+  target_link_libraries(impulse_microbench PRIVATE impulse benchmark::benchmark impulse_warnings)
+else()
+  message(STATUS "Google Benchmark not found: impulse_microbench is not built (apt-get install libbenchmark-dev)")
+endif()
+
 include(CTest)
 if(BUILD_TESTING)
   add_subdirectory(tests)

@@ -1,0 +1,77 @@
+// Google Benchmark micro-benchmarks of the two hot passes: the neighbour-list rebuild (sort by
+// cell + lists) and the pair pass (continuity + momentum), on a jittered square lattice of
+// water at rest with a hydrostatic-like pressure, 10k, 100k and 1M particles.
+//   build/impulse_microbench [--benchmark_filter=...]
+// Measures only; asserts nothing.
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <random>
+
+#include "impulse/fluid/eos_tait.hpp"
+#include "impulse/fluid/rates.hpp"
+
+using namespace impulse;
+
+namespace {
+
+struct Block {
+  ParticleSet<2> particles;
+  NeighbourList<2> neighbours;
+  kernels::WendlandC2<2> kernel{1.4142 * 0.01};
+
+  explicit Block(std::int64_t count) {
+    const double dp = 0.01;
+    const int side = static_cast<int>(std::sqrt(static_cast<double>(count)));
+    std::mt19937 rng(1);
+    std::uniform_real_distribution<double> jitter(-0.1 * dp, 0.1 * dp);
+    const fluid::TaitEquationOfState eos{1000.0, 20.0, 7.0};
+    for (int j = 0; j < side; ++j)
+      for (int i = 0; i < side; ++i) {
+        const double depth = (side - j) * dp;
+        const double rho = eos.density_at(1000.0 * 9.81 * depth * 0.01);
+        particles.add(Vec<2>((i + 0.5) * dp + jitter(rng), (j + 0.5) * dp + jitter(rng)),
+                      Vec<2>(jitter(rng), jitter(rng)), rho, rho * dp * dp, Kind::fluid);
+      }
+    fluid::apply_equation_of_state(eos, particles.density, particles.pressure, particles.sound_speed);
+    neighbours = NeighbourList<2>(Vec<2>(0, 0), Vec<2>(side * dp, side * dp), kernel.support_radius(), 0.25 * kernel.h);
+    particles.permute(neighbours.cell_order(particles.position));
+    neighbours.build(particles.position);
+  }
+};
+
+void neighbour_rebuild(benchmark::State& state) {
+  Block block(state.range(0));
+  for (auto _ : state) {
+    const auto order = block.neighbours.cell_order(block.particles.position);
+    block.particles.permute(order);
+    block.neighbours.build(block.particles.position);
+    benchmark::DoNotOptimize(block.neighbours.entries());
+  }
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+  state.counters["neighbours_per_particle"] =
+      static_cast<double>(block.neighbours.entries()) / static_cast<double>(block.particles.size());
+}
+
+void pair_pass(benchmark::State& state) {
+  Block block(state.range(0));
+  auto& p = block.particles;
+  std::vector<double> density_rate(p.size()), signal(p.size());
+  std::vector<Vec<2>> acceleration(p.size());
+  const fluid::RatesInput<2> in{p.position, p.velocity, p.density, p.pressure, p.sound_speed, p.mass, p.kind, p.velocity};
+  const fluid::RatesOutput<2> out{density_rate, acceleration, signal};
+  const fluid::ArtificialViscosity viscosity{0.02, block.kernel.h};
+  const boundaries::OpenSpace<2> space;
+  for (auto _ : state) {
+    fluid::continuity_and_momentum<2, fluid::NoCorrection>(block.kernel, viscosity, space, block.neighbours, in,
+                                                           Vec<2>(0, -9.81), out);
+    benchmark::DoNotOptimize(acceleration.data());
+  }
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+
+}  // namespace
+
+BENCHMARK(neighbour_rebuild)->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(pair_pass)->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_MAIN();
