@@ -8,6 +8,7 @@
 #include "impulse/boundaries/dynamic_boundary.hpp"
 #include "impulse/errors.hpp"
 #include "impulse/fluid/lo_shao_corrected.hpp"
+#include "impulse/fluid/particle_shifting.hpp"
 #include "impulse/fluid/rates.hpp"
 #include "impulse/fluid/velocity_gradient.hpp"
 #include "impulse/integrators/time_step.hpp"
@@ -75,6 +76,11 @@ Simulation<Dim>::Simulation(const Settings<Dim>& settings)
       viscosity_(make_viscosity(settings)),
       correction_(make_correction(settings)),
       space_(make_space(settings)),
+      diffusion_(settings.density_diffusion > 0.0
+                     ? Diffusion(fluid::MolteniColagrossiDiffusion{
+                           settings.density_diffusion * settings.smoothing_length() * settings.sound_speed,
+                           0.01 * settings.smoothing_length() * settings.smoothing_length()})
+                     : Diffusion(fluid::NoDensityDiffusion{})),
       density_filter_(make_density_filter(settings)),
       integrator_(make_integrator(settings)) {
   create_particles();
@@ -162,6 +168,7 @@ void Simulation<Dim>::step() {
   last_dt_ = dt;
   ++steps_;
   timers_.time("density filter", [&] { filter_density_if_due(); });
+  if (settings_.particle_shifting > 0.0) timers_.time("particle shifting", [&] { shift_particles(dt); });
   timers_.time("removal", [&] { remove_escaped_particles(); });
 }
 
@@ -206,7 +213,8 @@ void Simulation<Dim>::refresh_neighbours() {
   }
   // Bound on the coming step's displacement, with room for dt to grow by half.
   const double dt = 1.5 * last_dt_;
-  const double coming = dt * std::sqrt(speed2) + 0.5 * dt * dt * std::sqrt(accel2);
+  // Shifting moves a particle by at most A h U_max dt |grad C|, with h |grad C| below 2.
+  const double coming = dt * std::sqrt(speed2) * (1.0 + 2.0 * settings_.particle_shifting) + 0.5 * dt * dt * std::sqrt(accel2);
   if (!neighbours_.needs_rebuild(particles_.position, coming)) return;
   const auto order = neighbours_.cell_order(particles_.position);
   permute(order);
@@ -276,21 +284,22 @@ void Simulation<Dim>::compute_rates() {
   if (corrected && lo_shao) {
     correction_matrices_.resize(n);
     timers_.time("density rate + forces (with Bonet-Lok)", [&] {
-      std::visit([&](const auto& kernel, const auto& correction, const auto& space) {
+      std::visit([&](const auto& kernel, const auto& correction, const auto& space, const auto& diffusion) {
         using Correction = std::decay_t<decltype(correction)>;
         if constexpr (Correction::viscous)
           correction_fallbacks_ = fluid::lo_shao_corrected_rates<Dim, Correction>(
               kernel, *lo_shao, space, neighbours_, in, settings_.gravity,
-              settings_.correction_min_reciprocal_condition, correction_matrices_, out);
-      }, kernel_, correction_, space_);
+              settings_.correction_min_reciprocal_condition, correction_matrices_, out, diffusion);
+      }, kernel_, correction_, space_, diffusion_);
     });
   } else {
     timers_.time("density rate + forces", [&] {
-      std::visit([&](const auto& kernel, const auto& viscosity, const auto& correction, const auto& space) {
+      std::visit([&](const auto& kernel, const auto& viscosity, const auto& correction, const auto& space,
+                     const auto& diffusion) {
         using Correction = std::decay_t<decltype(correction)>;
         fluid::continuity_and_momentum<Dim, Correction>(kernel, viscosity, space, neighbours_, in, settings_.gravity,
-                                                        out);
-      }, kernel_, viscosity_, correction_, space_);
+                                                        out, diffusion);
+      }, kernel_, viscosity_, correction_, space_, diffusion_);
     });
   }
   if (settings_.body_force[0]) timers_.time("body force", [&] { add_body_force(); });
@@ -368,6 +377,21 @@ void Simulation<Dim>::filter_density_if_due() {
                                particles_.density, scratch_);
   }, kernel_, space_);
   particles_.density.swap(scratch_);
+}
+
+template <int Dim>
+void Simulation<Dim>::shift_particles(double dt) {
+  double largest_speed2 = 0.0;
+  for (std::size_t a = 0; a < particles_.size(); ++a)
+    if (particles_.kind[a] == Kind::fluid) largest_speed2 = std::max(largest_speed2, particles_.velocity[a].squaredNorm());
+  const double diffusion_length2 = settings_.particle_shifting * settings_.smoothing_length() * std::sqrt(largest_speed2) * dt;
+  scratch_shift_.resize(particles_.size());
+  std::visit([&](const auto& kernel, const auto& space) {
+    fluid::particle_shifts<Dim>(kernel, space, neighbours_, particles_.position, particles_.mass, particles_.density,
+                                particles_.kind, diffusion_length2, scratch_shift_);
+  }, kernel_, space_);
+  for (std::size_t a = 0; a < particles_.size(); ++a) particles_.position[a] += scratch_shift_[a];
+  wrap_periodic_positions();
 }
 
 template <int Dim>

@@ -51,6 +51,7 @@ class Simulation {
   using Integrator = std::variant<integrators::PredictorCorrector, integrators::Verlet<Dim>>;
   using Correction = std::variant<fluid::NoCorrection, fluid::CorrectViscous, fluid::CorrectAll>;
   using Space = std::variant<boundaries::OpenSpace<Dim>, boundaries::PeriodicSpace<Dim>>;
+  using Diffusion = std::variant<fluid::NoDensityDiffusion, fluid::MolteniColagrossiDiffusion>;
 
   void create_particles();
   void refresh_neighbours();
@@ -62,6 +63,7 @@ class Simulation {
   void advance_predictor_corrector(double dt);
   void advance_verlet(integrators::Verlet<Dim>& verlet, double dt);
   void filter_density_if_due();
+  void shift_particles(double dt);
   void remove_escaped_particles();
   void check_health(double dt);
   void permute(std::span<const std::uint32_t> order);
@@ -73,6 +75,7 @@ class Simulation {
   fluid::AnyViscosity viscosity_;
   Correction correction_;
   Space space_;
+  Diffusion diffusion_;
   fluid::AnyDensityFilter density_filter_;
   Integrator integrator_;
 
@@ -83,6 +86,7 @@ class Simulation {
   std::vector<Vec<Dim>> acceleration_;
   std::vector<double> viscous_signal_;
   std::vector<double> scratch_;
+  std::vector<Vec<Dim>> scratch_shift_;        // only with particle shifting
   std::vector<Vec<Dim>> viscous_velocity_;     // only with mirrored walls; else the velocity itself
   std::vector<Mat<Dim>> correction_matrices_;  // L_a, only with a correction
   std::vector<Mat<Dim>> velocity_gradient_;    // only with SPS (or for vorticity output)

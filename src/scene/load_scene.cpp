@@ -177,6 +177,9 @@ void read_density_filter(JsonObject& root, Settings<Dim>& s) {
   JsonObject f = root.object("density_filter");
   const std::string type = f.choice("type", {"shepard", "none"}, "shepard");
   s.density_filter = type == "shepard" ? DensityFilterType::shepard : DensityFilterType::none;
+  s.density_diffusion = f.number("delta_sph", 0.0);
+  if (s.density_diffusion < 0.0 || s.density_diffusion > 1.0)
+    f.fail("delta_sph", "expected a delta-SPH coefficient in [0, 1], found " + describe(f.at("delta_sph")));
   s.density_filter_every = f.integer("every", 30, 1, 1000000);  // kept when off, so --set can toggle
   f.finish();
 }
@@ -337,6 +340,11 @@ Settings<2> parse_scene(const json& scene, const std::string& file) {
   read_walls(root, s);
   read_output(root, s);
   read_limits(root, s);
+  if (root.has("particle_shifting")) {
+    JsonObject shifting = root.object("particle_shifting");
+    s.particle_shifting = shifting.positive("coefficient", 2.0);
+    shifting.finish();
+  }
   root.finish();
 
   // Whole-scene checks. First a bound on how many particles the lattice could make, before

@@ -1,12 +1,10 @@
 // Decaying Taylor-Green vortex (scenes/taylor_green_2d.json, periodic in x and y, Re = 100):
 // the velocity amplitude, sqrt(KE(t)/KE(0)), decays as exp(-2 nu k^2 t).
 //
-// Measured and asserted: the decay rate over the first 0.1 s, while the particles still
-// form a (sheared) lattice, is within 5 % of 2 nu k^2. Measured and reported: over 1 s the
-// rate is about 30 % too high: plain WCSPH lets the particles disorder along the stretching
-// directions of the vortex, which dissipates energy (resolution-independent: dp = L/50 and
-// L/100 give the same curve); particle shifting or a transport-velocity formulation would be
-// the remedy. The 1 s figure is asserted below 35 % as a guard against regressions.
+// Asserted: the decay rate measured from t = 0 to 0.2, 0.5 and 1 s is within 5 % of 2 nu k^2,
+// with particle shifting on (the scene's setting). Reported beside it: the same vortex without
+// shifting, whose rate over 1 s is about 30 % too high (the particles of plain WCSPH line up
+// along the stretching directions and dissipate energy; resolution-independent).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -18,24 +16,36 @@
 
 using namespace impulse;
 
-TEST(TaylorGreen, VelocityDecayRate) {
-  Simulation<2> sim(load_scene(IMPULSE_SOURCE_DIR "/scenes/taylor_green_2d.json"));
-  const double nu = sim.settings().kinematic_viscosity, k = 2.0 * pi;
-  const double exact_rate = 2.0 * nu * k * k;
+namespace {
+
+// Decay rates of the amplitude from t = 0 to each of `times`.
+std::vector<double> decay_rates(const std::vector<std::string>& overrides, const std::vector<double>& times,
+                                std::size_t& particles) {
+  Simulation<2> sim(load_scene(IMPULSE_SOURCE_DIR "/scenes/taylor_green_2d.json", overrides));
+  particles = sim.particles().size();
   const Vec<2> zero = Vec<2>::Zero();
   const double start = diagnostics::measure_fluid(sim.particles(), zero, 1000.0).kinetic_energy;
-  auto rate_at = [&](double t) {
+  std::vector<double> rates;
+  for (double t : times) {
     while (sim.time() < t) sim.step();
     const double ke = diagnostics::measure_fluid(sim.particles(), zero, 1000.0).kinetic_energy;
-    return -std::log(std::sqrt(ke / start)) / sim.time();
-  };
-  const double early = rate_at(0.1);
-  const double late = rate_at(1.0);
-  std::printf("Taylor-Green, %zu particles: decay rate %.4f 1/s over 0.1 s (%+.2f %%), %.4f 1/s over 1 s (%+.2f %%); "
-              "exact 2 nu k^2 = %.4f 1/s\n",
-              sim.particles().size(), early, 100 * (early / exact_rate - 1), late, 100 * (late / exact_rate - 1),
-              exact_rate);
-  EXPECT_NEAR(early / exact_rate, 1.0, 0.05);
-  EXPECT_LT(late / exact_rate, 1.35);
-  EXPECT_GT(late / exact_rate, 1.0);  // it cannot decay slower than the viscosity says
+    rates.push_back(-std::log(std::sqrt(ke / start)) / sim.time());
+  }
+  return rates;
+}
+
+}  // namespace
+
+TEST(TaylorGreen, VelocityDecayRate) {
+  const double nu = 0.01, k = 2.0 * pi, exact_rate = 2.0 * nu * k * k;
+  const std::vector<double> times{0.2, 0.5, 1.0};
+  std::size_t particles = 0;
+  const auto shifted = decay_rates({}, times, particles);
+  const auto plain = decay_rates({"/particle_shifting/coefficient=1e-12"}, times, particles);
+  std::printf("Taylor-Green, %zu particles, exact 2 nu k^2 = %.4f 1/s; decay rate from t = 0:\n", particles, exact_rate);
+  for (std::size_t i = 0; i < times.size(); ++i) {
+    std::printf("  to t = %.1f s: %.4f 1/s (%+.2f %%) with shifting, %.4f 1/s (%+.2f %%) without\n", times[i],
+                shifted[i], 100 * (shifted[i] / exact_rate - 1), plain[i], 100 * (plain[i] / exact_rate - 1));
+    EXPECT_NEAR(shifted[i] / exact_rate, 1.0, 0.05) << "t = " << times[i];
+  }
 }

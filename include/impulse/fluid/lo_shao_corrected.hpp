@@ -19,11 +19,12 @@
 namespace impulse::fluid {
 
 // Writes L_a to `correction` and returns the number of fallbacks (identity used).
-template <int Dim, class Correction, class Space, class Kernel>
+template <int Dim, class Correction, class Space, class Kernel, class Diffusion = NoDensityDiffusion>
 std::int64_t lo_shao_corrected_rates(const Kernel& kernel, const LaminarViscosity& viscosity, const Space& space,
                                      const NeighbourList<Dim>& neighbours, const RatesInput<Dim>& in,
                                      const Vec<Dim>& gravity, double min_reciprocal_condition,
-                                     std::span<Mat<Dim>> correction, const RatesOutput<Dim>& out) {
+                                     std::span<Mat<Dim>> correction, const RatesOutput<Dim>& out,
+                                     const Diffusion& diffusion = {}) {
   static_assert(Correction::viscous);
   const double support2 = kernel.support_radius() * kernel.support_radius();
   const double h = kernel.h;
@@ -55,6 +56,8 @@ std::int64_t lo_shao_corrected_rates(const Kernel& kernel, const LaminarViscosit
       density_rate += mass_b * v_ab.dot(grad);  // eq. (6), uncorrected
       if (!fluid_a) continue;
       const double rho_b = in.density[b];
+      if constexpr (Diffusion::enabled)
+        if (in.kind[b] == Kind::fluid) density_rate += diffusion.rate(r_ab, r2, grad, rho_a, rho_b, mass_b / rho_b);
       M -= (mass_b / rho_b) * grad * r_ab.transpose();
       const Vec<Dim> pressure_term = -mass_b * (p_over_rho2_a + in.pressure[b] / (rho_b * rho_b)) * grad;
       if constexpr (Correction::pressure)

@@ -17,6 +17,7 @@
 #include <span>
 
 #include "impulse/fluid/bonet_lok.hpp"
+#include "impulse/fluid/density_diffusion.hpp"
 #include "impulse/fluid/pair.hpp"
 #include "impulse/fluid/viscosity.hpp"
 #include "impulse/kernels.hpp"
@@ -74,10 +75,12 @@ inline Vec<Dim> viscous_acceleration(const StressViscosity&, const Pair<Dim>& p,
   return p.mass_b * (stress * p.grad_w);
 }
 
-template <int Dim, class Correction, class Space, class Kernel, class Viscosity>
+template <int Dim, class Correction, class Space, class Kernel, class Viscosity,
+          class Diffusion = NoDensityDiffusion>
 void continuity_and_momentum(const Kernel& kernel, const Viscosity& viscosity, const Space& space,
                              const NeighbourList<Dim>& neighbours, const RatesInput<Dim>& in,
-                             const Vec<Dim>& gravity, const RatesOutput<Dim>& out) {
+                             const Vec<Dim>& gravity, const RatesOutput<Dim>& out,
+                             const Diffusion& diffusion = {}) {
   const double support2 = kernel.support_radius() * kernel.support_radius();
   const double h = kernel.h;
   const double eta2 = 0.01 * h * h;
@@ -102,6 +105,9 @@ void continuity_and_momentum(const Kernel& kernel, const Viscosity& viscosity, c
       const Vec<Dim> v_ab = v_a - in.velocity[b];
       density_rate += mass_b * v_ab.dot(grad);  // eq. (6)
       if (!fluid_a) continue;
+      if constexpr (Diffusion::enabled)
+        if (in.kind[b] == Kind::fluid)
+          density_rate += diffusion.rate(r_ab, r2, grad, rho_a, in.density[b], mass_b / in.density[b]);
       Vec<Dim> grad_corrected = grad;
       if constexpr (Correction::viscous) grad_corrected = in.correction[a] * grad;
       const double rho_b = in.density[b];

@@ -88,6 +88,7 @@ struct Settings {
   double correction_min_reciprocal_condition = 0.1;  // Bonet-Lok fallback criterion
   DensityFilterType density_filter = DensityFilterType::shepard;
   int density_filter_every = 30;
+  double density_diffusion = 0.0;         // delta of Molteni & Colagrossi's delta-SPH term; 0: off
   IntegratorType integrator = IntegratorType::predictor_corrector;
   double cfl = 0.2;
   std::optional<double> fixed_time_step;  // s
@@ -96,6 +97,7 @@ struct Settings {
   std::vector<FluidRegion<Dim>> fluid;
   std::vector<WallSpec<Dim>> walls;
   OutputSettings output;
+  double particle_shifting = 0.0;         // A of D = A h U_max dt; 0: off
   double density_band = 0.1;              // stop when |rho/rho0 - 1| exceeds this (fluid)
   double neighbour_skin = 0.25;           // Verlet-list skin, in units of h
 
