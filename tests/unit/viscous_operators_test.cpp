@@ -9,6 +9,7 @@
 
 #include "impulse/fluid/bonet_lok.hpp"
 #include "impulse/fluid/lo_shao_corrected.hpp"
+#include "impulse/fluid/particle_shifting.hpp"
 #include "impulse/fluid/rates.hpp"
 #include "impulse/fluid/sps_turbulence.hpp"
 #include "impulse/fluid/velocity_gradient.hpp"
@@ -180,3 +181,72 @@ void expect_fused_lo_shao_equals_two_passes() {
 
 TEST(LoShaoCorrected, FusedPassEqualsTwoPassesViscousOnly) { expect_fused_lo_shao_equals_two_passes<fluid::CorrectViscous>(); }
 TEST(LoShaoCorrected, FusedPassEqualsTwoPassesAllGradients) { expect_fused_lo_shao_equals_two_passes<fluid::CorrectAll>(); }
+
+TEST(DensityDiffusion, SmoothsABumpAndConservesTheVolumeWeightedSum) {
+  Patch patch(24, 0.1);
+  auto& p = patch.particles;
+  const Vec<2> centre(0.12, 0.12);
+  std::size_t peak = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    p.density[i] = 1000.0 + 10.0 * std::exp(-(p.position[i] - centre).squaredNorm() / (0.03 * 0.03));
+    p.pressure[i] = 0.0;
+    p.sound_speed[i] = 20.0;
+    if (p.density[i] > p.density[peak]) peak = i;
+  }
+  const std::size_t n = p.size();
+  std::vector<double> rate(n), signal(n);
+  std::vector<Vec<2>> acceleration(n);
+  const fluid::RatesInput<2> in{p.position, p.velocity, p.density, p.pressure, p.sound_speed, p.mass, p.kind, p.velocity};
+  const double h = patch.kernel.h;
+  const fluid::MolteniColagrossiDiffusion diffusion{0.1 * h * 20.0, 0.01 * h * h};
+  fluid::continuity_and_momentum<2, fluid::NoCorrection>(patch.kernel, fluid::ArtificialViscosity{0.0, h}, open_space,
+                                                         patch.neighbours, in, Vec<2>::Zero(),
+                                                         fluid::RatesOutput<2>{rate, acceleration, signal}, diffusion);
+  double weighted_sum = 0.0, scale = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    weighted_sum += p.mass[i] / p.density[i] * rate[i];
+    scale += p.mass[i] / p.density[i] * std::abs(rate[i]);
+  }
+  EXPECT_LT(rate[peak], 0.0);                    // the bump flattens
+  EXPECT_LT(std::abs(weighted_sum), 1e-12 * scale);  // what leaves one particle enters another
+}
+
+TEST(ParticleShifting, LeavesARegularLatticeAloneAndRegularisesAJitteredOne) {
+  const int n = 24;
+  Patch regular(n, 0.0), jittered(n, 0.2);
+  auto shifts = [&](Patch& patch) {
+    auto& p = patch.particles;
+    std::vector<Vec<2>> shift(p.size());
+    fluid::particle_shifts<2>(patch.kernel, open_space, patch.neighbours, p.position, p.mass, p.density, p.kind,
+                              0.5 * patch.kernel.h * patch.kernel.h, shift);
+    return shift;
+  };
+  const auto none = shifts(regular);
+  double largest = 0.0;
+  for (std::size_t i = 0; i < none.size(); ++i)
+    if (regular.depth(i, n) > 3.0) largest = std::max(largest, none[i].norm());
+  EXPECT_LT(largest, 1e-12);
+  // Shifting a jittered lattice brings the particles closer to a uniform concentration:
+  // the spread of the kernel sum over the interior shrinks.
+  auto spread = [&](Patch& patch) {
+    auto& p = patch.particles;
+    double sum = 0.0, sum2 = 0.0;
+    int count = 0;
+    for (std::size_t a = 0; a < p.size(); ++a) {
+      if (patch.depth(a, n) < 4.0) continue;
+      double c = p.mass[a] / p.density[a] * patch.kernel.value(0.0);
+      for (auto b : patch.neighbours.of(a)) {
+        const double r = (p.position[a] - p.position[b]).norm();
+        if (r < patch.kernel.support_radius()) c += p.mass[b] / p.density[b] * patch.kernel.value(r);
+      }
+      sum += c, sum2 += c * c, ++count;
+    }
+    return std::sqrt(sum2 / count - (sum / count) * (sum / count));
+  };
+  const double before = spread(jittered);
+  const auto shift = shifts(jittered);
+  for (std::size_t i = 0; i < shift.size(); ++i) jittered.particles.position[i] += shift[i];
+  const double after = spread(jittered);
+  std::printf("kernel-sum spread of a jittered lattice: %.4e before one shift, %.4e after\n", before, after);
+  EXPECT_LT(after, 0.8 * before);
+}
