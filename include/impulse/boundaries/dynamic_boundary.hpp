@@ -8,7 +8,7 @@
 #include <cstdint>
 #include <span>
 
-#include "impulse/neighbours/neighbour_list.hpp"
+#include "impulse/neighbours/pairs.hpp"
 #include "impulse/particles.hpp"
 
 namespace impulse::boundaries {
@@ -44,14 +44,13 @@ void mirrored_wall_velocity(const Kernel& kernel, const Space& space, const Neig
     }
     Vec<Dim> sum = Vec<Dim>::Zero();
     double weight = 0.0;
-    for (std::uint32_t b : neighbours.of(static_cast<std::size_t>(a))) {
-      if (kind[b] != Kind::fluid) continue;
-      const double r2 = space.displacement(position[a], position[b]).squaredNorm();
-      if (r2 >= support2) continue;
+    for_each_pair(space, neighbours, position, support2, static_cast<std::size_t>(a),
+                  [&](std::uint32_t b, const Vec<Dim>&, double r2) {
+      if (kind[b] != Kind::fluid) return;
       const double w = kernel.value(std::sqrt(r2));
       sum += w * velocity[b];
       weight += w;
-    }
+    });
     viscous_velocity[a] = weight > 0.0 ? Vec<Dim>(2.0 * velocity[a] - sum / weight) : velocity[a];
   }
 }

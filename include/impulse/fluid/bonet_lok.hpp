@@ -15,7 +15,7 @@
 #include <span>
 
 #include "impulse/kernels.hpp"
-#include "impulse/neighbours/neighbour_list.hpp"
+#include "impulse/neighbours/pairs.hpp"
 #include "impulse/particles.hpp"
 
 namespace impulse::fluid {
@@ -75,13 +75,11 @@ std::int64_t bonet_lok_matrices(const Kernel& kernel, const Space& space, const 
     correction[a].setIdentity();
     if (kind[a] != Kind::fluid) continue;
     Mat<Dim> M = Mat<Dim>::Zero();
-    for (std::uint32_t b : neighbours.of(static_cast<std::size_t>(a))) {
-      const Vec<Dim> r_ab = space.displacement(position[a], position[b]);
-      const double r2 = r_ab.squaredNorm();
-      if (r2 >= support2) continue;
+    for_each_pair(space, neighbours, position, support2, static_cast<std::size_t>(a),
+                  [&](std::uint32_t b, const Vec<Dim>& r_ab, double r2) {
       const Vec<Dim> grad = kernel_gradient<Dim>(kernel, r_ab, std::sqrt(r2));
       M -= (mass[b] / density[b]) * grad * r_ab.transpose();  // grad (x) (r_b - r_a)
-    }
+    });
     fallbacks += !invert_or_fall_back<Dim>(M, min_reciprocal_condition, correction[a]);
   }
   return fallbacks;

@@ -6,7 +6,7 @@
 #include <span>
 #include <variant>
 
-#include "impulse/neighbours/neighbour_list.hpp"
+#include "impulse/neighbours/pairs.hpp"
 #include "impulse/particles.hpp"
 
 namespace impulse::fluid {
@@ -38,13 +38,12 @@ void shepard_filter(const Kernel& kernel, const Space& space, const NeighbourLis
     }
     double mass_sum = mass[a] * w0;
     double volume_sum = mass[a] / density[a] * w0;
-    for (std::uint32_t b : neighbours.of(static_cast<std::size_t>(a))) {
-      const double r2 = space.displacement(position[a], position[b]).squaredNorm();
-      if (r2 >= support2) continue;
+    for_each_pair(space, neighbours, position, support2, static_cast<std::size_t>(a),
+                  [&](std::uint32_t b, const Vec<Dim>&, double r2) {
       const double w = kernel.value(std::sqrt(r2));
       mass_sum += mass[b] * w;
       volume_sum += mass[b] / density[b] * w;
-    }
+    });
     filtered_density[a] = mass_sum / volume_sum;
   }
 }

@@ -35,7 +35,6 @@ std::int64_t lo_shao_corrected_rates(const Kernel& kernel, const LaminarViscosit
 #pragma omp parallel for reduction(+ : fallbacks) schedule(static)
   for (std::int64_t a = 0; a < n; ++a) {
     const bool fluid_a = in.kind[a] == Kind::fluid;
-    const Vec<Dim> x_a = in.position[a];
     const Vec<Dim> v_a = in.velocity[a];
     const double rho_a = in.density[a];
     const double p_over_rho2_a = in.pressure[a] / (rho_a * rho_a);
@@ -45,20 +44,20 @@ std::int64_t lo_shao_corrected_rates(const Kernel& kernel, const LaminarViscosit
     Mat<Dim> M = Mat<Dim>::Zero();
     std::array<Mat<Dim>, Dim> T{};
     for (auto& t : T) t.setZero();
-    for (std::uint32_t b : neighbours.of(static_cast<std::size_t>(a))) {
-      if (!fluid_a && in.kind[b] != Kind::fluid) continue;
-      const Vec<Dim> r_ab = space.displacement(x_a, in.position[b]);
-      const double r2 = r_ab.squaredNorm();
-      if (r2 >= support2) continue;
+    for_each_pair(space, neighbours, in.position, support2, static_cast<std::size_t>(a),
+                  [&](std::uint32_t b, const Vec<Dim>& r_ab, double r2) {
+      if (!fluid_a && in.kind[b] != Kind::fluid) return;
       const Vec<Dim> grad = kernel_gradient<Dim>(kernel, r_ab, std::sqrt(r2));
       const double mass_b = in.mass[b];
       const Vec<Dim> v_ab = v_a - in.velocity[b];
       density_rate += mass_b * v_ab.dot(grad);  // eq. (6), uncorrected
-      if (!fluid_a) continue;
+      if (!fluid_a) return;
       const double rho_b = in.density[b];
       if constexpr (Diffusion::enabled)
         if (in.kind[b] == Kind::fluid) density_rate += diffusion.rate(r_ab, r2, grad, rho_a, rho_b, mass_b / rho_b);
-      M -= (mass_b / rho_b) * grad * r_ab.transpose();
+      // grad W lies along r_ab, so r_ab grad^T = grad r_ab^T: one outer product serves M and T.
+      const Mat<Dim> r_g = r_ab * grad.transpose();
+      M -= (mass_b / rho_b) * r_g;
       const Vec<Dim> pressure_term = -mass_b * (p_over_rho2_a + in.pressure[b] / (rho_b * rho_b)) * grad;
       if constexpr (Correction::pressure)
         pressure_raw += pressure_term;
@@ -66,10 +65,9 @@ std::int64_t lo_shao_corrected_rates(const Kernel& kernel, const LaminarViscosit
         acceleration += pressure_term;
       const double c = mass_b * four_nu / ((rho_a + rho_b) * (r2 + eta2));
       const Vec<Dim> viscous_v_ab = v_a - in.viscous_velocity[b];
-      const Mat<Dim> r_g = r_ab * grad.transpose();
       for (int i = 0; i < Dim; ++i) T[i] += (c * viscous_v_ab[i]) * r_g;
       signal = std::max(signal, std::abs(h * v_ab.dot(r_ab) / (r2 + eta2)));
-    }
+    });
     Mat<Dim> L = Mat<Dim>::Identity();
     if (fluid_a) {
       fallbacks += !invert_or_fall_back<Dim>(M, min_reciprocal_condition, L);

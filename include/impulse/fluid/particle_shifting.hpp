@@ -10,7 +10,7 @@
 #include <span>
 
 #include "impulse/kernels.hpp"
-#include "impulse/neighbours/neighbour_list.hpp"
+#include "impulse/neighbours/pairs.hpp"
 #include "impulse/particles.hpp"
 
 namespace impulse::fluid {
@@ -29,16 +29,14 @@ void particle_shifts(const Kernel& kernel, const Space& space, const NeighbourLi
     Vec<Dim> gradient = Vec<Dim>::Zero();
     double concentration = mass[a] / density[a] * kernel.value(0.0);
     bool near_wall = false;
-    for (std::uint32_t b : neighbours.of(static_cast<std::size_t>(a))) {
-      const Vec<Dim> r_ab = space.displacement(position[a], position[b]);
-      const double r2 = r_ab.squaredNorm();
-      if (r2 >= support2) continue;
+    for_each_pair(space, neighbours, position, support2, static_cast<std::size_t>(a),
+                  [&](std::uint32_t b, const Vec<Dim>& r_ab, double r2) {
       const double r = std::sqrt(r2);
       const double volume = mass[b] / density[b];
       gradient += volume * kernel_gradient<Dim>(kernel, r_ab, r);
       concentration += volume * kernel.value(r);
       near_wall = near_wall || kind[b] != Kind::fluid;
-    }
+    });
     if (concentration < 0.95 || near_wall) continue;
     shift[a] = -diffusion_length2 * gradient;
   }

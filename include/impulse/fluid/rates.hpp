@@ -21,7 +21,7 @@
 #include "impulse/fluid/pair.hpp"
 #include "impulse/fluid/viscosity.hpp"
 #include "impulse/kernels.hpp"
-#include "impulse/neighbours/neighbour_list.hpp"
+#include "impulse/neighbours/pairs.hpp"
 #include "impulse/particles.hpp"
 
 namespace impulse::fluid {
@@ -88,23 +88,20 @@ void continuity_and_momentum(const Kernel& kernel, const Viscosity& viscosity, c
 #pragma omp parallel for schedule(static)
   for (std::int64_t a = 0; a < n; ++a) {
     const bool fluid_a = in.kind[a] == Kind::fluid;
-    const Vec<Dim> x_a = in.position[a];
     const Vec<Dim> v_a = in.velocity[a];
     const double rho_a = in.density[a];
     const double p_over_rho2_a = in.pressure[a] / (rho_a * rho_a);
     double density_rate = 0.0;
     Vec<Dim> acceleration = Vec<Dim>::Zero();
     double signal = 0.0;
-    for (std::uint32_t b : neighbours.of(static_cast<std::size_t>(a))) {
-      if (!fluid_a && in.kind[b] != Kind::fluid) continue;
-      const Vec<Dim> r_ab = space.displacement(x_a, in.position[b]);
-      const double r2 = r_ab.squaredNorm();
-      if (r2 >= support2) continue;
+    for_each_pair(space, neighbours, in.position, support2, static_cast<std::size_t>(a),
+                  [&](std::uint32_t b, const Vec<Dim>& r_ab, double r2) {
+      if (!fluid_a && in.kind[b] != Kind::fluid) return;
       const Vec<Dim> grad = kernel_gradient<Dim>(kernel, r_ab, std::sqrt(r2));
       const double mass_b = in.mass[b];
       const Vec<Dim> v_ab = v_a - in.velocity[b];
       density_rate += mass_b * v_ab.dot(grad);  // eq. (6)
-      if (!fluid_a) continue;
+      if (!fluid_a) return;
       if constexpr (Diffusion::enabled)
         if (in.kind[b] == Kind::fluid)
           density_rate += diffusion.rate(r_ab, r2, grad, rho_a, in.density[b], mass_b / in.density[b]);
@@ -118,7 +115,7 @@ void continuity_and_momentum(const Kernel& kernel, const Viscosity& viscosity, c
                            in.sound_speed[a], in.sound_speed[b], mass_b};
       acceleration += viscous_acceleration(viscosity, pair, in, static_cast<std::size_t>(a), b);
       signal = std::max(signal, std::abs(h * v_ab.dot(r_ab) / (r2 + eta2)));
-    }
+    });
     out.density_rate[a] = density_rate;
     out.acceleration[a] = fluid_a ? Vec<Dim>(acceleration + gravity) : Vec<Dim>::Zero();
     out.viscous_signal[a] = signal;

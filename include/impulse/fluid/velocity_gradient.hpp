@@ -8,7 +8,7 @@
 
 #include "impulse/fluid/bonet_lok.hpp"
 #include "impulse/kernels.hpp"
-#include "impulse/neighbours/neighbour_list.hpp"
+#include "impulse/neighbours/pairs.hpp"
 #include "impulse/particles.hpp"
 
 namespace impulse::fluid {
@@ -28,13 +28,11 @@ void velocity_gradient(const Kernel& kernel, const Space& space, const Neighbour
   for (std::int64_t a = 0; a < n; ++a) {
     Mat<Dim> G = Mat<Dim>::Zero();
     if (kind[a] == Kind::fluid) {
-      for (std::uint32_t b : neighbours.of(static_cast<std::size_t>(a))) {
-        const Vec<Dim> r_ab = space.displacement(position[a], position[b]);
-        const double r2 = r_ab.squaredNorm();
-        if (r2 >= support2) continue;
+      for_each_pair(space, neighbours, position, support2, static_cast<std::size_t>(a),
+                    [&](std::uint32_t b, const Vec<Dim>& r_ab, double r2) {
         const Vec<Dim> grad = kernel_gradient<Dim>(kernel, r_ab, std::sqrt(r2));
         G += (mass[b] / density[b]) * (velocity[b] - velocity[a]) * grad.transpose();
-      }
+      });
       if (corrected) G = G * correction[a].transpose();  // sum V dv (L grad)^T
     }
     gradient[a] = G;
@@ -61,14 +59,12 @@ std::int64_t corrected_velocity_gradient(const Kernel& kernel, const Space& spac
     gradient[a].setZero();
     if (kind[a] != Kind::fluid) continue;
     Mat<Dim> M = Mat<Dim>::Zero(), G = Mat<Dim>::Zero();
-    for (std::uint32_t b : neighbours.of(static_cast<std::size_t>(a))) {
-      const Vec<Dim> r_ab = space.displacement(position[a], position[b]);
-      const double r2 = r_ab.squaredNorm();
-      if (r2 >= support2) continue;
+    for_each_pair(space, neighbours, position, support2, static_cast<std::size_t>(a),
+                  [&](std::uint32_t b, const Vec<Dim>& r_ab, double r2) {
       const Vec<Dim> weighted_grad = (mass[b] / density[b]) * kernel_gradient<Dim>(kernel, r_ab, std::sqrt(r2));
       M -= weighted_grad * r_ab.transpose();
       G += (velocity[b] - velocity[a]) * weighted_grad.transpose();
-    }
+    });
     fallbacks += !invert_or_fall_back<Dim>(M, min_reciprocal_condition, correction[a]);
     gradient[a] = G * correction[a].transpose();
   }
