@@ -309,11 +309,11 @@ void Simulation<Dim>::compute_rates() {
 // Serial: a formula object holds its variables, so it is evaluated by one thread.
 template <int Dim>
 void Simulation<Dim>::add_body_force() {
-  std::vector<double> at(Dim);
+  formula_arguments_.resize(Dim);
   for (std::size_t a = 0; a < particles_.size(); ++a) {
     if (particles_.kind[a] != Kind::fluid) continue;
-    for (int d = 0; d < Dim; ++d) at[d] = particles_.position[a][d];
-    for (int d = 0; d < Dim; ++d) acceleration_[a][d] += settings_.body_force[d]->evaluate(at);
+    for (int d = 0; d < Dim; ++d) formula_arguments_[d] = particles_.position[a][d];
+    for (int d = 0; d < Dim; ++d) acceleration_[a][d] += settings_.body_force[d]->evaluate(formula_arguments_);
   }
 }
 
@@ -347,12 +347,17 @@ std::vector<double> Simulation<Dim>::vorticity() {
   static_assert(Dim == 2, "vorticity output is 2D (a scalar) so far");
   refresh_neighbours();  // the list may be stale after the last step's motion
   const bool corrected = !std::holds_alternative<fluid::NoCorrection>(correction_);
-  if (corrected) compute_correction_matrices();
   velocity_gradient_.resize(particles_.size());
+  if (corrected) correction_matrices_.resize(particles_.size());
   std::visit([&](const auto& kernel, const auto& space) {
-    fluid::velocity_gradient<Dim>(kernel, space, neighbours_, particles_.position, particles_.velocity,
-                                  particles_.mass, particles_.density, particles_.kind, correction_matrices_,
-                                  velocity_gradient_);
+    if (corrected)
+      fluid::corrected_velocity_gradient<Dim>(kernel, space, neighbours_, particles_.position, particles_.velocity,
+                                              particles_.mass, particles_.density, particles_.kind,
+                                              settings_.correction_min_reciprocal_condition, correction_matrices_,
+                                              velocity_gradient_);
+    else
+      fluid::velocity_gradient<Dim>(kernel, space, neighbours_, particles_.position, particles_.velocity,
+                                    particles_.mass, particles_.density, particles_.kind, {}, velocity_gradient_);
   }, kernel_, space_);
   std::vector<double> omega(particles_.size());
   fluid::vorticity_2d(velocity_gradient_, omega);

@@ -86,6 +86,7 @@ class Simulation {
   std::vector<Vec<Dim>> acceleration_;
   std::vector<double> viscous_signal_;
   std::vector<double> scratch_;
+  std::vector<double> formula_arguments_;      // x, y for the body-force formulas
   std::vector<Vec<Dim>> scratch_shift_;        // only with particle shifting
   std::vector<Vec<Dim>> viscous_velocity_;     // only with mirrored walls; else the velocity itself
   std::vector<Mat<Dim>> correction_matrices_;  // L_a, only with a correction

@@ -8,7 +8,6 @@
 namespace impulse::fluid {
 
 struct ArtificialViscosity {
-  static constexpr const char* name = "artificial";
   double alpha;
   double smoothing_length;
 

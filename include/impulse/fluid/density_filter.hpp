@@ -12,11 +12,9 @@
 namespace impulse::fluid {
 
 struct NoDensityFilter {
-  static constexpr const char* name = "none";
 };
 
 struct ShepardFilter {
-  static constexpr const char* name = "shepard";
   int every = 30;  // steps
 };
 

@@ -7,7 +7,6 @@
 namespace impulse::fluid {
 
 struct LaminarViscosity {
-  static constexpr const char* name = "laminar";
   double kinematic_viscosity;  // nu0, m^2/s
   double smoothing_length;
 

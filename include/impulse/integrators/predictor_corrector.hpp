@@ -12,8 +12,6 @@
 namespace impulse::integrators {
 
 struct PredictorCorrector {
-  static constexpr const char* name = "predictor_corrector";
-  static constexpr int rate_evaluations_per_step = 2;
 
   // Half step from the start of the step with the rates there.
   template <int Dim>

@@ -15,8 +15,6 @@ namespace impulse::integrators {
 template <int Dim>
 class Verlet {
  public:
-  static constexpr const char* name = "verlet";
-  static constexpr int rate_evaluations_per_step = 1;
 
   explicit Verlet(int euler_every = 40) : euler_every_(euler_every) {}
 

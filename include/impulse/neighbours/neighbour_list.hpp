@@ -107,24 +107,15 @@ class NeighbourList {
       std::copy(chunk[t].begin(), chunk[t].end(), index_.begin() + static_cast<std::ptrdiff_t>(at));
       at += chunk[t].size();
     }
-    ++builds_;
   }
 
   std::span<const std::uint32_t> of(std::size_t i) const {
     return {index_.data() + offset_[i], index_.data() + offset_[i + 1]};
   }
 
-  // Calls fn(j) for every listed neighbour j of i (j != i; r_ij < support + skin).
-  template <class Fn>
-  void for_each(std::size_t i, Fn&& fn) const {
-    for (std::uint32_t j : of(i)) fn(j);
-  }
-
   double support_radius() const { return support_radius_; }
   double skin() const { return skin_; }
   std::size_t entries() const { return index_.size(); }
-  std::size_t builds() const { return builds_; }
-  const CellGrid<Dim>& grid() const { return grid_; }
 
  private:
   // Only at build and rebuild checks: the passes get the space as a template parameter.
@@ -139,7 +130,6 @@ class NeighbourList {
   std::vector<std::size_t> offset_;
   std::vector<std::uint32_t> index_;
   std::vector<Vec<Dim>> reference_position_;
-  std::size_t builds_ = 0;
   bool periodic_ = false;
   boundaries::PeriodicSpace<Dim> space_{};
 };
