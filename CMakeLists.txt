@@ -39,11 +39,16 @@ add_library(impulse
   src/output/diagnostics_csv.cpp
   src/run.cpp
   src/diagnostics/conservation.cpp
+  src/bodies/shape.cpp
+  src/bodies/body.cpp
+  src/bodies/bullet_world.cpp
+  src/scene/load_bodies.cpp
+  src/scene/scene_readers.cpp
 )
 target_include_directories(impulse PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(impulse
   PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json
-  PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::IOXML muparser::muparser impulse_warnings)
+  PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::IOXML muparser::muparser PkgConfig::BULLET impulse_warnings)
 
 add_executable(impulse_cli src/cli/main.cpp)
 set_target_properties(impulse_cli PROPERTIES OUTPUT_NAME impulse)

@@ -142,7 +142,40 @@ void Simulation<Dim>::create_particles() {
     const double rho = hydrostatic_density(x, widest + 2);
     particles_.add(x, Vec<Dim>::Zero(), rho, rho * cell_volume, Kind::wall);
   }
+  for (const auto& spec : settings_.bodies) {
+    bodies_.push_back(bodies::make_body(spec, dp, static_cast<std::int64_t>(particles_.size())));
+    const auto& body = bodies_.back();
+    for (const auto& offset : body.particle_offsets) {
+      const Vec<Dim> x = bodies::point_position(body.state, offset);
+      const double rho = hydrostatic_density(x, spec.layers + 2);
+      particles_.add(x, bodies::point_velocity(body.state, x), rho, rho * cell_volume, Kind::body);
+    }
+  }
+  create_bullet_world();
 }
+
+// Bullet only when a body is coupled: the walls become static slabs, coupled bodies dynamic
+// prisms. Collision margin 0.1 dp (inside boxes and circles; around polygons).
+template <int Dim>
+void Simulation<Dim>::create_bullet_world() {
+  bool any_coupled = false;
+  for (const auto& body : bodies_) any_coupled = any_coupled || body.coupled();
+  if (!any_coupled) return;
+  const double dp = settings_.particle_spacing;
+  bullet_ = std::make_unique<bodies::BulletWorld>(settings_.gravity, 0.1 * dp);
+  for (const auto& wall : settings_.walls) {
+    const double thickness = std::max(0.05, wall.layers * dp);
+    const auto slabs = wall.tank ? bodies::tank_slabs(wall.tank->min, wall.tank->max, thickness)
+                                 : bodies::polyline_slabs(wall.polyline, wall.solid_on_right, thickness);
+    for (const auto& slab : slabs) bullet_->add_static_box(slab.centre, slab.angle, slab.half_size);
+  }
+  for (std::size_t b = 0; b < bodies_.size(); ++b)
+    if (const auto* coupled = std::get_if<bodies::Coupled>(&bodies_[b].motion))
+      bodies_[b].bullet_index = bullet_->add_body(settings_.bodies[b].shape, bodies_[b].state, *coupled);
+}
+
+template <int Dim>
+Simulation<Dim>::~Simulation() = default;
 
 template <int Dim>
 double Simulation<Dim>::initial_time_step_estimate() const {
@@ -158,7 +191,8 @@ template <int Dim>
 void Simulation<Dim>::step() {
   timers_.time("neighbours", [&] { refresh_neighbours(); });
   step_start_.save(particles_);
-  compute_rates();  // rates at t^n
+  for (auto& body : bodies_) body.start = body.state;
+  compute_rates();  // rates at t^n (and the fluid's load on the bodies)
   const double dt = next_time_step();
   std::visit(overloaded{[&](integrators::PredictorCorrector&) { advance_predictor_corrector(dt); },
                         [&](integrators::Verlet<Dim>& verlet) { advance_verlet(verlet, dt); }},
@@ -167,6 +201,7 @@ void Simulation<Dim>::step() {
   time_ += dt;
   last_dt_ = dt;
   ++steps_;
+  for (auto& body : bodies_) bodies::apply_stop_condition(body, time_);
   timers_.time("density filter", [&] { filter_density_if_due(); });
   if (settings_.particle_shifting > 0.0) timers_.time("particle shifting", [&] { shift_particles(dt); });
   timers_.time("removal", [&] { remove_escaped_particles(); });
@@ -181,6 +216,7 @@ void Simulation<Dim>::advance_predictor_corrector(double dt) {
     boundaries::clamp_wall_density(particles_.kind, eos_.reference_density, particles_.density);
     wrap_periodic_positions();
   });
+  move_bodies(0.5 * dt, BodyStage::predictor);
   compute_rates();  // rates at t^{n+1/2}
   timers_.time("integration", [&] {
     PredictorCorrector::correct<Dim>(step_start_, particles_.kind, density_rate_, acceleration_, dt,
@@ -188,6 +224,7 @@ void Simulation<Dim>::advance_predictor_corrector(double dt) {
     boundaries::clamp_wall_density(particles_.kind, eos_.reference_density, particles_.density);
     wrap_periodic_positions();
   });
+  move_bodies(dt, BodyStage::final);  // with the load at t^{n+1/2}, as the fluid's corrector
 }
 
 template <int Dim>
@@ -198,6 +235,41 @@ void Simulation<Dim>::advance_verlet(integrators::Verlet<Dim>& verlet, double dt
     boundaries::clamp_wall_density(particles_.kind, eos_.reference_density, particles_.density);
     wrap_periodic_positions();
   });
+  move_bodies(dt, BodyStage::final);
+}
+
+// Prescribed bodies follow their laws. Coupled bodies: the predictor stage estimates the
+// half-step state explicitly from the load at t^n (no contacts); the final stage gives Bullet
+// the load of the last rate evaluation (t^{n+1/2} with the predictor-corrector, so the body
+// gets exactly the opposite of what the fluid got) plus gravity, and takes one Bullet step of
+// dt from the state at t^n. Then the body particles follow their bodies.
+template <int Dim>
+void Simulation<Dim>::move_bodies(double dt, BodyStage stage) {
+  if (bodies_.empty()) return;
+  timers_.time("bodies", [&] {
+    for (auto& body : bodies_) {
+      if (!body.coupled())
+        body.state = bodies::prescribed_state(body, time_, dt);
+      else if (stage == BodyStage::predictor)
+        body.state = bodies::predicted_coupled_state(body, settings_.gravity, dt);
+      else
+        bullet_->apply_load(body.bullet_index, body.fluid_force, body.fluid_torque);
+    }
+    if (bullet_ && stage == BodyStage::final) {
+      bullet_->step(dt);
+      for (auto& body : bodies_)
+        if (body.coupled()) body.state = bullet_->state(body.bullet_index);
+    }
+    bodies::place_body_particles(bodies_, particles_.id, particles_.kind, particles_.position, particles_.velocity);
+  });
+}
+
+template <int Dim>
+void Simulation<Dim>::restore_bodies() {
+  for (auto& body : bodies_) {
+    body.state = body.start;
+    if (body.coupled()) bullet_->set_state(body.bullet_index, body.start);
+  }
 }
 // ---------------------------------------------------------------------------------------
 
@@ -303,6 +375,11 @@ void Simulation<Dim>::compute_rates() {
     });
   }
   if (settings_.body_force[0]) timers_.time("body force", [&] { add_body_force(); });
+  if (!bodies_.empty())
+    timers_.time("bodies", [&] {
+      bodies::sum_fluid_loads(particles_.id, particles_.kind, particles_.position, particles_.mass, acceleration_,
+                              bodies_);
+    });
   ++rate_evaluations_;
 }
 
@@ -428,7 +505,7 @@ void Simulation<Dim>::check_health(double dt) {
     if (finite && !(fluid_in_domain && deviation > settings_.density_band)) continue;
     std::ostringstream message;
     message << "step " << steps_ + 1 << " (t = " << time_ + dt << " s): particle id "
-            << particles_.id[i] << (particles_.kind[i] == Kind::fluid ? " (fluid)" : " (wall)") << " at ("
+            << particles_.id[i] << " (" << kind_name(particles_.kind[i]) << ") at ("
             << particles_.position[i].transpose() << ") m ";
     if (!finite)
       message << "has a non-finite position, velocity or density";
@@ -438,6 +515,7 @@ void Simulation<Dim>::check_health(double dt) {
               << " %)";
     message << "; the particles are left at the start of the step";
     step_start_.restore(particles_);
+    restore_bodies();
     throw SimulationError(message.str());
   }
 }

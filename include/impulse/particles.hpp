@@ -13,7 +13,10 @@ namespace impulse {
 enum class Kind : std::uint8_t {
   fluid = 0,
   wall = 1,  // dynamic boundary particle of a fixed wall
+  body = 2,  // dynamic boundary particle of a rigid body: moves with it (bodies/body.hpp)
 };
+
+inline const char* kind_name(Kind k) { return k == Kind::fluid ? "fluid" : k == Kind::wall ? "wall" : "body"; }
 
 template <int Dim>
 struct ParticleSet {

@@ -2,9 +2,12 @@
 // A WCSPH simulation: particles, their neighbour list, the scene's chosen methods, and one
 // step() that reads like the algorithm (see src/simulation.cpp).
 #include <cstdint>
+#include <memory>
 #include <variant>
 #include <vector>
 
+#include "impulse/bodies/body.hpp"
+#include "impulse/bodies/bullet_world.hpp"
 #include "impulse/boundaries/periodic.hpp"
 #include "impulse/fluid/density_filter.hpp"
 #include "impulse/fluid/eos_tait.hpp"
@@ -23,6 +26,7 @@ template <int Dim>
 class Simulation {
  public:
   explicit Simulation(const Settings<Dim>& settings);
+  ~Simulation();
 
   // Advances by one time step. On a NaN or a density out of the scene's band the particles are
   // rolled back to the start of the step (the last good state) and SimulationError is thrown.
@@ -44,6 +48,8 @@ class Simulation {
   // Fluid particles that used the uncorrected gradient at the last rate evaluation (Bonet-Lok
   // matrix ill-conditioned); 0 without the correction.
   std::int64_t correction_fallbacks() const { return correction_fallbacks_; }
+  // Rigid bodies, in scene order: state, fluid load (of the last rate evaluation), particle ids.
+  const std::vector<bodies::Body>& bodies() const { return bodies_; }
   // Vorticity of every particle now (zero for walls), s^-1; computed on demand, for output.
   std::vector<double> vorticity();
 
@@ -68,6 +74,11 @@ class Simulation {
   void check_health(double dt);
   void permute(std::span<const std::uint32_t> order);
   void wrap_periodic_positions();
+  void create_bullet_world();
+  // Bodies to the state at time_ + dt: the predictor's estimate, or the step's end (Bullet).
+  enum class BodyStage { predictor, final };
+  void move_bodies(double dt, BodyStage stage);
+  void restore_bodies();
 
   Settings<Dim> settings_;
   fluid::TaitEquationOfState eos_;
@@ -93,6 +104,8 @@ class Simulation {
   std::vector<Mat<Dim>> velocity_gradient_;    // only with SPS (or for vorticity output)
   std::vector<Mat<Dim>> sps_stress_;           // tau/rho, only with SPS
   std::int64_t correction_fallbacks_ = 0;
+  std::vector<bodies::Body> bodies_;
+  std::unique_ptr<bodies::BulletWorld> bullet_;  // only when a body is coupled
 
   double time_ = 0.0;
   double last_dt_ = 0.0;

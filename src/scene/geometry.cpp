@@ -147,6 +147,8 @@ FluidPoints fluid_points(const Settings<2>& s, const std::vector<Point>& walls) 
   const double dp = s.particle_spacing;
   PointHash near_wall(dp);
   for (const Point& x : walls) near_wall.insert(x);
+  for (const auto& body : s.bodies)
+    for (const Point& x : bodies::body_points(body.shape, body.layers, dp)) near_wall.insert(x);
   const Point origin = s.domain.min;
   FluidPoints out;
   std::unordered_set<long long> taken;
@@ -180,6 +182,9 @@ FluidPoints fluid_points(const Settings<2>& s, const std::vector<Point>& walls) 
         if (!region.polygon.empty() && !point_in_polygon(p, region.polygon)) continue;
         if (!taken.insert((i << 32) ^ j).second) continue;
         if (near_wall.any_within(p, 0.5 * dp)) continue;
+        bool in_body = false;
+        for (const auto& body : s.bodies) in_body = in_body || bodies::contains(body.shape, p);
+        if (in_body) continue;
         out.position.push_back(p);
         out.velocity.push_back(initial_velocity(region, p, s.file));
         out.pressure.push_back(region.pressure_formula

@@ -8,28 +8,21 @@
 
 #include "impulse/scene/geometry.hpp"
 #include "impulse/scene/json_reader.hpp"
+#include "impulse/scene/load_bodies.hpp"
+#include "impulse/scene/scene_readers.hpp"
 
 namespace impulse {
 
 using scene::JsonObject;
 using scene::describe;
+using scene::read_box;
+using scene::read_constants;
+using scene::read_formula;
 using nlohmann::json;
 
 namespace {
 
 constexpr int Dim = 2;
-
-Box<Dim> read_box(JsonObject& parent, const std::string& key) {
-  JsonObject o = parent.object(key);
-  Box<Dim> box{scene::as_vector<Dim>(o.at("min"), o.path_of("min"), o.file()),
-               scene::as_vector<Dim>(o.at("max"), o.path_of("max"), o.file())};
-  o.finish();
-  for (int d = 0; d < Dim; ++d)
-    if (!(box.max[d] > box.min[d]))
-      throw InputError(o.file(), o.path(), "expected max > min in every coordinate, found min " +
-                                               describe(o.at("min")) + " and max " + describe(o.at("max")));
-  return box;
-}
 
 void read_kernel(JsonObject& root, Settings<Dim>& s) {
   const std::string kernel = root.choice("kernel", {"quadratic", "cubic_spline", "wendland_c2"}, "quadratic");
@@ -40,27 +33,6 @@ void read_kernel(JsonObject& root, Settings<Dim>& s) {
   s.smoothing_length_ratio = root.positive("smoothing_length_ratio", 1.3);
   if (s.smoothing_length_ratio < 0.9 || s.smoothing_length_ratio > 3.0)
     root.fail("smoothing_length_ratio", "expected h/dp in [0.9, 3], found " + describe(root.at("smoothing_length_ratio")));
-}
-
-std::map<std::string, double> read_constants(JsonObject c) {
-  std::map<std::string, double> constants;
-  // Every key of the object is a constant's name: mark them all as known by reading them.
-  for (const auto& [name, value] : c.raw().items()) constants[name] = c.number(name);
-  c.finish();
-  return constants;
-}
-
-scene::SharedExpression read_formula(const json& value, const std::string& path, const std::string& file,
-                                     const std::map<std::string, double>& constants) {
-  if (value.is_number())
-    return std::make_shared<scene::Expression>(value.dump(), std::vector<std::string>{"x", "y"}, constants, file, path);
-  if (!value.is_string()) throw InputError(file, path, "expected a number or a formula of x and y, found " + describe(value));
-  return std::make_shared<scene::Expression>(value.get<std::string>(), std::vector<std::string>{"x", "y"}, constants,
-                                             file, path);
-}
-
-scene::SharedExpression read_formula(JsonObject& o, const std::string& key, const std::map<std::string, double>& constants) {
-  return read_formula(o.at(key), o.path_of(key), o.file(), constants);
 }
 
 // "periodic": ["x"] or ["x", "y"]: the period is the domain; it must hold a whole number of
@@ -338,6 +310,7 @@ Settings<2> parse_scene(const json& scene, const std::string& file) {
   read_time(root, s);
   read_fluid(root, s);
   read_walls(root, s);
+  scene::read_bodies(root, s);
   read_output(root, s);
   read_limits(root, s);
   if (root.has("particle_shifting")) {

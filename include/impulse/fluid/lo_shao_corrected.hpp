@@ -35,6 +35,7 @@ std::int64_t lo_shao_corrected_rates(const Kernel& kernel, const LaminarViscosit
 #pragma omp parallel for reduction(+ : fallbacks) schedule(static)
   for (std::int64_t a = 0; a < n; ++a) {
     const bool fluid_a = in.kind[a] == Kind::fluid;
+    const bool wall_a = in.kind[a] == Kind::wall;
     const Vec<Dim> v_a = in.velocity[a];
     const double rho_a = in.density[a];
     const double p_over_rho2_a = in.pressure[a] / (rho_a * rho_a);
@@ -51,10 +52,10 @@ std::int64_t lo_shao_corrected_rates(const Kernel& kernel, const LaminarViscosit
       const double mass_b = in.mass[b];
       const Vec<Dim> v_ab = v_a - in.velocity[b];
       density_rate += mass_b * v_ab.dot(grad);  // eq. (6), uncorrected
-      if (!fluid_a) return;
+      if (wall_a) return;
       const double rho_b = in.density[b];
       if constexpr (Diffusion::enabled)
-        if (in.kind[b] == Kind::fluid) density_rate += diffusion.rate(r_ab, r2, grad, rho_a, rho_b, mass_b / rho_b);
+        if (fluid_a && in.kind[b] == Kind::fluid) density_rate += diffusion.rate(r_ab, r2, grad, rho_a, rho_b, mass_b / rho_b);
       // grad W lies along r_ab, so r_ab grad^T = grad r_ab^T: one outer product serves M and T.
       const Mat<Dim> r_g = r_ab * grad.transpose();
       M -= (mass_b / rho_b) * r_g;
@@ -68,15 +69,15 @@ std::int64_t lo_shao_corrected_rates(const Kernel& kernel, const LaminarViscosit
       for (int i = 0; i < Dim; ++i) T[i] += (c * viscous_v_ab[i]) * r_g;
       signal = std::max(signal, std::abs(h * v_ab.dot(r_ab) / (r2 + eta2)));
     });
-    Mat<Dim> L = Mat<Dim>::Identity();
-    if (fluid_a) {
-      fallbacks += !invert_or_fall_back<Dim>(M, min_reciprocal_condition, L);
+    Mat<Dim> L = Mat<Dim>::Identity();  // body particles: the uncorrected gradient
+    if (fluid_a) fallbacks += !invert_or_fall_back<Dim>(M, min_reciprocal_condition, L);
+    if (!wall_a) {
       for (int i = 0; i < Dim; ++i) acceleration[i] += T[i].cwiseProduct(L).sum();
       if constexpr (Correction::pressure) acceleration += L * pressure_raw;
     }
     correction[a] = L;
     out.density_rate[a] = density_rate;
-    out.acceleration[a] = fluid_a ? Vec<Dim>(acceleration + gravity) : Vec<Dim>::Zero();
+    out.acceleration[a] = fluid_a ? Vec<Dim>(acceleration + gravity) : wall_a ? Vec<Dim>::Zero() : acceleration;
     out.viscous_signal[a] = signal;
   }
   return fallbacks;

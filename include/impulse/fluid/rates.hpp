@@ -9,8 +9,11 @@
 // conserved to round-off; the correction (L_a differs from L_b) gives that up, as the paper says.
 //
 // Dynamic boundary particles (Crespo et al. 2007; ERRATA item 7) take part as neighbours
-// like fluid; their own density rate sums over fluid neighbours only (a fixed wall has no
-// relative velocity with another wall) and they get no acceleration.
+// like fluid; their own density rate sums over fluid neighbours only (boundary particles do
+// not interact with each other). Wall particles get no acceleration; a body particle gets the
+// acceleration its fluid neighbours give it, without gravity and with the uncorrected
+// gradient: the same pair terms with the opposite sign, so the fluid's force on the body is
+// sum_a m_a a_a over its particles (bodies/body.hpp).
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -88,6 +91,7 @@ void continuity_and_momentum(const Kernel& kernel, const Viscosity& viscosity, c
 #pragma omp parallel for schedule(static)
   for (std::int64_t a = 0; a < n; ++a) {
     const bool fluid_a = in.kind[a] == Kind::fluid;
+    const bool wall_a = in.kind[a] == Kind::wall;
     const Vec<Dim> v_a = in.velocity[a];
     const double rho_a = in.density[a];
     const double p_over_rho2_a = in.pressure[a] / (rho_a * rho_a);
@@ -101,12 +105,13 @@ void continuity_and_momentum(const Kernel& kernel, const Viscosity& viscosity, c
       const double mass_b = in.mass[b];
       const Vec<Dim> v_ab = v_a - in.velocity[b];
       density_rate += mass_b * v_ab.dot(grad);  // eq. (6)
-      if (!fluid_a) return;
+      if (wall_a) return;
       if constexpr (Diffusion::enabled)
-        if (in.kind[b] == Kind::fluid)
+        if (fluid_a && in.kind[b] == Kind::fluid)
           density_rate += diffusion.rate(r_ab, r2, grad, rho_a, in.density[b], mass_b / in.density[b]);
       Vec<Dim> grad_corrected = grad;
-      if constexpr (Correction::viscous) grad_corrected = in.correction[a] * grad;
+      if constexpr (Correction::viscous)
+        if (fluid_a) grad_corrected = in.correction[a] * grad;
       const double rho_b = in.density[b];
       const double p_over_rho2_b = in.pressure[b] / (rho_b * rho_b);
       const Vec<Dim>& grad_pressure = Correction::pressure ? grad_corrected : grad;
@@ -117,7 +122,7 @@ void continuity_and_momentum(const Kernel& kernel, const Viscosity& viscosity, c
       signal = std::max(signal, std::abs(h * v_ab.dot(r_ab) / (r2 + eta2)));
     });
     out.density_rate[a] = density_rate;
-    out.acceleration[a] = fluid_a ? Vec<Dim>(acceleration + gravity) : Vec<Dim>::Zero();
+    out.acceleration[a] = fluid_a ? Vec<Dim>(acceleration + gravity) : wall_a ? Vec<Dim>::Zero() : acceleration;
     out.viscous_signal[a] = signal;
   }
 }

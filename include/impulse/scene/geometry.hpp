@@ -15,7 +15,7 @@ bool polygon_self_intersects(const std::vector<Point>& polygon);
 
 // Fluid lattice points: cell centres of the lattice anchored at the domain's lower corner
 // (so regions line up with each other and with tank walls), inside any region, without
-// duplicates, and not closer than dp/2 to a wall particle.
+// duplicates, not closer than dp/2 to a wall or body particle, and not inside a body.
 struct FluidPoints {
   std::vector<Point> position;
   std::vector<Point> velocity;

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "impulse/bodies/body.hpp"
 #include "impulse/fluid/bonet_lok.hpp"
 #include "impulse/fluid/density_filter.hpp"
 #include "impulse/fluid/viscosity.hpp"
@@ -96,6 +97,7 @@ struct Settings {
   double end_time = 0.0;                  // s
   std::vector<FluidRegion<Dim>> fluid;
   std::vector<WallSpec<Dim>> walls;
+  std::vector<bodies::BodySpec> bodies;   // rigid bodies (2D)
   OutputSettings output;
   double particle_shifting = 0.0;         // A of D = A h U_max dt; 0: off
   double density_band = 0.1;              // stop when |rho/rho0 - 1| exceeds this (fluid)

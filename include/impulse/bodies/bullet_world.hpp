@@ -1,0 +1,54 @@
+#pragma once
+// The one adapter to Bullet (double precision): every bt* type stays in bullet_world.cpp; the
+// rest of the code sees plain body states. 2D: bodies and walls are prisms 1 m deep along z,
+// moving in the x-y plane only (linear factor (1,1,0), angular factor (0,0,1)).
+#include <memory>
+#include <vector>
+
+#include "impulse/bodies/body_state.hpp"
+#include "impulse/bodies/motion.hpp"
+#include "impulse/bodies/shape.hpp"
+
+namespace impulse::bodies {
+
+class BulletWorld {
+ public:
+  // `margin`: Bullet's collision margin, m. Boxes and circles keep it inside their surface;
+  // a polygon's convex hull grows by it, so it should be a small fraction of dp.
+  BulletWorld(const Vec<2>& gravity, double margin);
+  ~BulletWorld();
+  BulletWorld(const BulletWorld&) = delete;
+  BulletWorld& operator=(const BulletWorld&) = delete;
+
+  // A fixed rectangle, e.g. a slab of wall: centre, angle (rad), half sizes. Its friction
+  // coefficient is 1, so a body's own coefficient is the one that acts against walls.
+  void add_static_box(const Vec<2>& centre, double angle, const Vec<2>& half_size);
+
+  // A dynamic body of this shape (world coordinates at t = 0; convex), in `state`. Returns
+  // its index.
+  int add_body(const Shape& shape, const BodyState& state, const Coupled& properties);
+
+  // A force (N) through the centre and a torque (N m) for the next step only.
+  void apply_load(int body, const Vec<2>& force, double torque);
+  // One step of dt: Bullet's semi-implicit Euler (v += dt a; x += dt v), with contacts.
+  void step(double dt);
+  BodyState state(int body) const;
+  // Puts a body back to a state (a rolled-back step), clearing its pending loads.
+  void set_state(int body, const BodyState& state);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// The walls of a scene as static Bullet boxes: a tank as its floor and two sides, a polyline
+// as one slab per segment on its solid side, `thickness` thick.
+struct WallSlab {
+  Vec<2> centre;
+  double angle;
+  Vec<2> half_size;
+};
+std::vector<WallSlab> tank_slabs(const Vec<2>& min, const Vec<2>& max, double thickness);
+std::vector<WallSlab> polyline_slabs(const std::vector<Vec<2>>& polyline, bool solid_on_right, double thickness);
+
+}  // namespace impulse::bodies

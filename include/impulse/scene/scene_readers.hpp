@@ -1,0 +1,25 @@
+#pragma once
+// Readers shared by the parts of the scene loader: boxes, named constants, formulas.
+#include <map>
+#include <string>
+#include <vector>
+
+#include "impulse/scene/json_reader.hpp"
+#include "impulse/scene/settings.hpp"
+
+namespace impulse::scene {
+
+// {"min": [x, y], "max": [x, y]} with max > min.
+Box<2> read_box(JsonObject& parent, const std::string& key);
+
+// {"name": number, ...}: constants a formula may use.
+std::map<std::string, double> read_constants(JsonObject c);
+
+// A number or a formula string of `variables` (checked now: a bad formula fails at load).
+SharedExpression read_formula(const json& value, const std::string& path, const std::string& file,
+                              const std::map<std::string, double>& constants,
+                              const std::vector<std::string>& variables = {"x", "y"});
+SharedExpression read_formula(JsonObject& o, const std::string& key, const std::map<std::string, double>& constants,
+                              const std::vector<std::string>& variables = {"x", "y"});
+
+}  // namespace impulse::scene

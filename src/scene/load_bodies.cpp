@@ -1,0 +1,216 @@
+// "bodies": rigid bodies, their shapes and motion laws (docs/scene-format.md, "bodies").
+#include "impulse/scene/load_bodies.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "impulse/scene/geometry.hpp"
+#include "impulse/scene/scene_readers.hpp"
+
+namespace impulse::scene {
+
+namespace {
+
+using bodies::Shape;
+
+// The variables a velocity law's formulas may use, in the order the body binds them.
+const std::vector<std::string> law_variables{"t", "x", "y", "angle", "bottom", "top"};
+
+Shape read_shape(JsonObject& o, const Settings<2>& s) {
+  if (int(o.has("box")) + int(o.has("circle")) + int(o.has("polygon")) != 1)
+    throw InputError(s.file, o.path(), "expected exactly one of \"box\", \"circle\" or \"polygon\", found " + describe(o.raw()));
+  Shape shape;
+  std::vector<Vec<2>> corners;
+  if (o.has("box")) {
+    const Box<2> box = read_box(o, "box");
+    shape.type = Shape::Type::box;
+    shape.min = box.min;
+    shape.max = box.max;
+    corners = {box.min, box.max};
+  } else if (o.has("circle")) {
+    JsonObject c = o.object("circle");
+    shape.type = Shape::Type::circle;
+    shape.center = as_vector<2>(c.at("center"), c.path_of("center"), s.file);
+    shape.radius = c.positive("radius");
+    c.finish();
+    corners = {shape.center.array() - shape.radius, shape.center.array() + shape.radius};
+  } else {
+    shape.type = Shape::Type::polygon;
+    shape.vertices = as_points<2>(o.at("polygon"), o.path_of("polygon"), s.file, 3);
+    if (polygon_self_intersects(shape.vertices)) o.fail("polygon", "the polygon intersects itself");
+    if (bodies::area(shape) < 0.0) std::reverse(shape.vertices.begin(), shape.vertices.end());  // counter-clockwise
+    corners = shape.vertices;
+  }
+  for (const auto& x : corners)
+    if (!s.domain.contains(x)) throw InputError(s.file, o.path(), "the body lies (partly) outside the domain");
+  const double size = std::sqrt(std::abs(bodies::area(shape)));
+  if (size < 2.0 * s.particle_spacing)
+    throw InputError(s.file, o.path(), "the body is smaller than two particle spacings (" + std::to_string(size) + " m across)");
+  return shape;
+}
+
+std::vector<double> read_column(const json& value, const std::string& path, const std::string& file) {
+  if (!value.is_array()) throw InputError(file, path, "expected an array of numbers, found " + describe(value));
+  std::vector<double> column;
+  for (std::size_t k = 0; k < value.size(); ++k) column.push_back(as_number(value[k], path + "/" + std::to_string(k), file));
+  return column;
+}
+
+// A CSV file with a header naming its columns (t and any of dx, dy, angle), relative to the scene file.
+std::map<std::string, std::vector<double>> read_table_file(const std::string& name, const std::string& path,
+                                                           const std::string& scene_file) {
+  std::filesystem::path file = name;
+  if (file.is_relative()) file = std::filesystem::path(scene_file).parent_path() / file;
+  std::ifstream in(file);
+  if (!in) throw InputError(scene_file, path, "cannot open the motion table \"" + file.string() + "\"");
+  std::string line;
+  std::vector<std::string> header;
+  std::map<std::string, std::vector<double>> columns;
+  int line_number = 0;
+  while (std::getline(in, line)) {
+    ++line_number;
+    if (line.empty() || line[0] == '#') continue;
+    std::stringstream fields(line);
+    std::string field;
+    std::vector<std::string> values;
+    while (std::getline(fields, field, ',')) values.push_back(field);
+    if (header.empty()) {
+      header = values;
+      continue;
+    }
+    if (values.size() != header.size())
+      throw InputError(scene_file, path, file.string() + " line " + std::to_string(line_number) + ": expected " +
+                                             std::to_string(header.size()) + " values, found " + std::to_string(values.size()));
+    for (std::size_t k = 0; k < values.size(); ++k) {
+      std::size_t used = 0;
+      double v = 0.0;
+      try {
+        v = std::stod(values[k], &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      if (used == 0 || !std::isfinite(v))
+        throw InputError(scene_file, path, file.string() + " line " + std::to_string(line_number) +
+                                               ": expected a number, found \"" + values[k] + "\"");
+      columns[header[k]].push_back(v);
+    }
+  }
+  return columns;
+}
+
+bodies::TableMotion read_table(JsonObject& m, const std::string& scene_file) {
+  std::map<std::string, std::vector<double>> columns;
+  if (m.has("file")) {
+    columns = read_table_file(m.string("file"), m.path_of("file"), scene_file);
+    for (const auto& [name, values] : columns)
+      if (name != "t" && name != "dx" && name != "dy" && name != "angle")
+        m.fail("file", "unknown column \"" + name + "\" (expected t and any of dx, dy, angle)");
+  } else {
+    for (const std::string name : {"t", "dx", "dy", "angle"})
+      if (m.has(name)) columns[name] = read_column(m.at(name), m.path_of(name), scene_file);
+  }
+  const std::string where = m.has("file") ? m.path_of("file") : m.path();
+  if (!columns.count("t") || columns["t"].size() < 2)
+    throw InputError(scene_file, where, "a motion table needs a time column \"t\" with at least 2 entries");
+  bodies::TableMotion table;
+  table.time = columns["t"];
+  const std::size_t n = table.time.size();
+  for (std::size_t k = 1; k < n; ++k)
+    if (!(table.time[k] > table.time[k - 1]))
+      throw InputError(scene_file, where, "the times of a motion table must increase; entry " + std::to_string(k) +
+                                              " (t = " + std::to_string(table.time[k]) + " s) does not");
+  for (const std::string name : {"dx", "dy", "angle"})
+    if (columns.count(name) && columns[name].size() != n)
+      throw InputError(scene_file, where, "column \"" + name + "\" has " + std::to_string(columns[name].size()) +
+                                              " entries, \"t\" has " + std::to_string(n));
+  auto column = [&](const std::string& name) { return columns.count(name) ? columns[name] : std::vector<double>(n, 0.0); };
+  const auto dx = column("dx"), dy = column("dy");
+  for (std::size_t k = 0; k < n; ++k) table.displacement.emplace_back(dx[k], dy[k]);
+  table.angle = column("angle");
+  return table;
+}
+
+bodies::Motion read_motion(JsonObject& o, const Shape& shape, const Settings<2>& s) {
+  JsonObject m = o.object("motion");
+  const std::string type = m.choice("type", {"fixed", "velocity", "sinusoidal", "rotation", "table", "coupled"}, "fixed");
+  bodies::Motion motion = bodies::Fixed{};
+  if (type == "velocity") {
+    std::map<std::string, double> constants;
+    if (m.has("constants")) constants = read_constants(m.object("constants"));
+    bodies::VelocityLaw law;
+    const json& v = m.at("velocity");
+    if (!v.is_array() || v.size() != 2)
+      m.fail("velocity", "expected [u, v], each a number or a formula of t, x, y, angle, bottom and top, found " + describe(v));
+    for (std::size_t d = 0; d < 2; ++d)
+      law.velocity[d] = read_formula(v[d], m.path_of("velocity") + "/" + std::to_string(d), s.file, constants, law_variables);
+    if (m.has("angular_velocity")) law.angular_velocity = read_formula(m, "angular_velocity", constants, law_variables);
+    if (m.has("stop_when")) law.stop_when = read_formula(m, "stop_when", constants, law_variables);
+    motion = law;
+  } else if (type == "sinusoidal") {
+    bodies::SinusoidalTranslation law;
+    law.amplitude = as_vector<2>(m.at("amplitude"), m.path_of("amplitude"), s.file);
+    law.period = m.positive("period");
+    law.phase = m.number("phase", 0.0);
+    motion = law;
+  } else if (type == "rotation") {
+    motion = bodies::RotationAbout{as_vector<2>(m.at("pivot"), m.path_of("pivot"), s.file), m.number("angular_velocity")};
+  } else if (type == "table") {
+    motion = read_table(m, s.file);
+  } else if (type == "coupled") {
+    bodies::Coupled c;
+    if (m.has("density") == m.has("mass"))
+      throw InputError(s.file, m.path(), "a coupled body needs exactly one of \"density\" (kg/m^3) or \"mass\" (kg per metre of depth)");
+    c.mass = m.has("density") ? m.positive("density") * bodies::area(shape) : m.positive("mass");
+    c.inertia = c.mass * bodies::polar_moment_per_mass(shape);
+    if (m.has("inertia")) c.inertia = m.positive("inertia");
+    const std::string constraint = m.choice("constraint", {"none", "vertical", "horizontal"}, "none");
+    c.constraint = constraint == "vertical"     ? bodies::Constraint::vertical
+                   : constraint == "horizontal" ? bodies::Constraint::horizontal
+                                                : bodies::Constraint::none;
+    if (m.has("rotation")) {
+      if (!m.at("rotation").is_boolean()) m.fail("rotation", "expected true or false, found " + describe(m.at("rotation")));
+      c.rotation = m.at("rotation").get<bool>();
+    }
+    c.friction = m.number("friction", 0.5);
+    if (c.friction < 0.0) m.fail("friction", "expected a coefficient >= 0, found " + describe(m.at("friction")));
+    if (m.has("velocity")) c.velocity = as_vector<2>(m.at("velocity"), m.path_of("velocity"), s.file);
+    c.angular_velocity = m.number("angular_velocity", 0.0);
+    if (!bodies::is_convex(shape))
+      throw InputError(s.file, o.path_of("polygon"), "a coupled body must be convex (Bullet collides convex shapes)");
+    motion = c;
+  }
+  m.finish();
+  return motion;
+}
+
+}  // namespace
+
+void read_bodies(JsonObject& root, Settings<2>& s) {
+  if (!root.has("bodies")) return;
+  const json& list = root.at("bodies");
+  const std::string path = root.path_of("bodies");
+  if (!list.is_array()) throw InputError(s.file, path, "expected an array of bodies, found " + describe(list));
+  if (!list.empty() && (s.periodic[0] || s.periodic[1]))
+    throw InputError(s.file, path, "bodies in a periodic domain are not supported");
+  std::set<std::string> names;
+  for (std::size_t k = 0; k < list.size(); ++k) {
+    JsonObject o(list[k], path + "/" + std::to_string(k), s.file);
+    bodies::BodySpec body;
+    body.json_path = o.path();
+    body.name = o.string("name");
+    const bool usable = !body.name.empty() && body.name.find_first_not_of(
+        "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-") == std::string::npos;
+    if (!usable) o.fail("name", "expected a name of letters, digits, _ and - (it names output files), found " + describe(o.at("name")));
+    if (!names.insert(body.name).second) o.fail("name", "another body already has the name \"" + body.name + "\"");
+    body.shape = read_shape(o, s);
+    body.layers = o.integer("layers", 3, 1, 10);
+    body.motion = o.has("motion") ? read_motion(o, body.shape, s) : bodies::Motion{bodies::Fixed{}};
+    o.finish();
+    s.bodies.push_back(std::move(body));
+  }
+}
+
+}  // namespace impulse::scene

@@ -1,0 +1,48 @@
+#include "impulse/scene/scene_readers.hpp"
+
+namespace impulse::scene {
+
+namespace {
+
+std::string names_of(const std::vector<std::string>& variables) {
+  std::string names;
+  for (std::size_t k = 0; k < variables.size(); ++k)
+    names += (k == 0 ? "" : k + 1 == variables.size() ? " and " : ", ") + variables[k];
+  return names;
+}
+
+}  // namespace
+
+Box<2> read_box(JsonObject& parent, const std::string& key) {
+  JsonObject o = parent.object(key);
+  Box<2> box{as_vector<2>(o.at("min"), o.path_of("min"), o.file()), as_vector<2>(o.at("max"), o.path_of("max"), o.file())};
+  o.finish();
+  for (int d = 0; d < 2; ++d)
+    if (!(box.max[d] > box.min[d]))
+      throw InputError(o.file(), o.path(), "expected max > min in every coordinate, found min " +
+                                               describe(o.at("min")) + " and max " + describe(o.at("max")));
+  return box;
+}
+
+std::map<std::string, double> read_constants(JsonObject c) {
+  std::map<std::string, double> constants;
+  // Every key of the object is a constant's name: mark them all as known by reading them.
+  for (const auto& [name, value] : c.raw().items()) constants[name] = c.number(name);
+  c.finish();
+  return constants;
+}
+
+SharedExpression read_formula(const json& value, const std::string& path, const std::string& file,
+                              const std::map<std::string, double>& constants, const std::vector<std::string>& variables) {
+  if (!value.is_number() && !value.is_string())
+    throw InputError(file, path, "expected a number or a formula of " + names_of(variables) + ", found " + describe(value));
+  const std::string text = value.is_number() ? value.dump() : value.get<std::string>();
+  return std::make_shared<Expression>(text, variables, constants, file, path);
+}
+
+SharedExpression read_formula(JsonObject& o, const std::string& key, const std::map<std::string, double>& constants,
+                              const std::vector<std::string>& variables) {
+  return read_formula(o.at(key), o.path_of(key), o.file(), constants, variables);
+}
+
+}  // namespace impulse::scene
