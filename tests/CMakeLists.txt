@@ -41,3 +41,7 @@ impulse_test(elliptic_drop_test validation validation/elliptic_drop_test.cpp)
 impulse_test(spinning_disc_test validation validation/spinning_disc_test.cpp)
 impulse_test(taylor_green_test validation validation/taylor_green_test.cpp)
 impulse_test(poiseuille_test validation validation/poiseuille_test.cpp)
+
+impulse_test(bullet_world_test unit bodies/bullet_world_test.cpp)
+impulse_test(shape_test unit bodies/shape_test.cpp)
+impulse_test(coupling_test unit bodies/coupling_test.cpp)

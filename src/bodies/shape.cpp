@@ -152,6 +152,14 @@ std::vector<Point> body_points(const Shape& s, int layers, double dp) {
   // is kept when no other edge is nearer than its own row depth allows (corners), and when no
   // kept point lies within dp/2.
   const auto& v = s.vertices;
+  // An acute corner first: one particle on its bisector, dp/2 from both edges, so the tip
+  // (where edge rows are thinned away) is not left open.
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    const Point to_previous = (v[(i + v.size() - 1) % v.size()] - v[i]).normalized();
+    const Point to_next = (v[(i + 1) % v.size()] - v[i]).normalized();
+    const double angle = std::acos(std::clamp(to_previous.dot(to_next), -1.0, 1.0));
+    if (angle < 0.5 * pi) points.push_back(v[i] + (0.5 * dp / std::sin(0.5 * angle)) * (to_previous + to_next).normalized());
+  }
   for (int k = 0; k < layers; ++k)
     for (std::size_t e = 0; e < v.size(); ++e) {
       const Point a = v[e], b = v[(e + 1) % v.size()];

@@ -33,7 +33,7 @@ std::vector<Point> outline(const Shape& shape, double dp);
 // in, so the fluid's first row (dp/2 outside) is dp away. Boxes use a lattice whose spacing
 // fits the sides (w / round(w/dp)); circles use rings at dp with about dp between particles;
 // polygons use rows parallel to each edge, spaced to fit it, thinned where rows of
-// neighbouring edges meet at a corner.
+// neighbouring edges meet at a corner, with one more particle in each acute corner.
 std::vector<Point> body_points(const Shape& shape, int layers, double dp);
 
 }  // namespace impulse::bodies

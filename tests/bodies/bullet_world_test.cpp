@@ -1,0 +1,90 @@
+// Bullet alone, through the adapter: the exact solution of its integrator in free fall, and
+// Coulomb friction on a dry slope.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "impulse/bodies/bullet_world.hpp"
+
+using namespace impulse;
+using namespace impulse::bodies;
+
+namespace {
+
+Shape box(double width, double height) {
+  Shape s;
+  s.type = Shape::Type::box;
+  s.min = Vec<2>(-0.5 * width, -0.5 * height);
+  s.max = Vec<2>(0.5 * width, 0.5 * height);
+  return s;
+}
+
+Coupled properties(double mass, double friction) {
+  Coupled c;
+  c.mass = mass;
+  c.inertia = mass * 0.01;
+  c.friction = friction;
+  return c;
+}
+
+}  // namespace
+
+// Semi-implicit Euler (v += g dt, then y += v dt) after N steps: y0 - g t^2 (1 + 1/N) / 2.
+TEST(BulletWorld, FreeFallMatchesSemiImplicitEulerExactly) {
+  const double g = 9.81, dt = 1e-3;
+  const int N = 500;
+  BulletWorld world(Vec<2>(0.0, -g), 1e-3);
+  const int body = world.add_body(box(0.1, 0.1), BodyState{Vec<2>(0.0, 10.0), 0.0, Vec<2>::Zero(), 0.0},
+                                  properties(1.0, 0.5));
+  for (int n = 0; n < N; ++n) world.step(dt);
+  const double t = N * dt;
+  const double fallen = 10.0 - world.state(body).centre.y();
+  const double semi_implicit = 0.5 * g * t * t * (1.0 + 1.0 / N);
+  std::printf("free fall: relative error %.3e against g t^2 (1 + 1/N) / 2\n", fallen / semi_implicit - 1.0);
+  EXPECT_NEAR(fallen / semi_implicit, 1.0, 1e-9);
+  EXPECT_NEAR(fallen / (0.5 * g * t * t), 1.0, dt / t);  // and the continuous solution within dt/t
+  EXPECT_NEAR(world.state(body).velocity.y(), -g * t, 1e-9 * g * t);
+  EXPECT_EQ(world.state(body).centre.x(), 0.0);
+}
+
+// A flat block on a dry 45-degree slope slides with a = g (sin theta - mu cos theta).
+TEST(BulletWorld, BlockOnSlopeSlidesWithCoulombFriction) {
+  const double g = 9.81, mu = 0.3, theta = pi / 4.0, dt = 1e-3;
+  BulletWorld world(Vec<2>(0.0, -g), 1e-3);
+  const std::vector<Vec<2>> slope{Vec<2>(-1.0, 3.0), Vec<2>(3.0, -1.0)};  // solid below
+  for (const auto& slab : polyline_slabs(slope, true, 0.2)) world.add_static_box(slab.centre, slab.angle, slab.half_size);
+  const double height = 0.05;
+  const Vec<2> normal(std::sin(theta), std::cos(theta));
+  const Vec<2> on_slope(0.5, 1.5);
+  const int body = world.add_body(box(0.2, height), BodyState{on_slope + 0.5 * height * normal, -theta, Vec<2>::Zero(), 0.0},
+                                  properties(2.0, mu));
+  const Vec<2> down(std::cos(theta), -std::sin(theta));
+  double speed_early = 0.0;
+  for (int n = 1; n <= 400; ++n) {
+    world.step(dt);
+    if (n == 100) speed_early = world.state(body).velocity.dot(down);
+  }
+  const double acceleration = (world.state(body).velocity.dot(down) - speed_early) / (300 * dt);
+  const double expected = g * (std::sin(theta) - mu * std::cos(theta));
+  std::printf("slope: a = %.6f m/s^2, g (sin - mu cos) = %.6f m/s^2\n", acceleration, expected);
+  EXPECT_NEAR(acceleration / expected, 1.0, 0.01) << "measured " << acceleration << " m/s^2, expected " << expected;
+  // It stays on the slope: no bounce off, no sinking in (within the collision margin).
+  const Vec<2> from_slope = world.state(body).centre - on_slope;
+  EXPECT_NEAR(from_slope.dot(normal), 0.5 * height, 2e-3);
+  EXPECT_NEAR(world.state(body).angle, -theta, 1e-3);
+}
+
+// A dense block dropped onto a tank floor comes to rest on it.
+TEST(BulletWorld, BodyRestsOnTankFloor) {
+  BulletWorld world(Vec<2>(0.0, -9.81), 1e-3);
+  for (const auto& slab : tank_slabs(Vec<2>(0.0, 0.0), Vec<2>(1.0, 1.0), 0.1))
+    world.add_static_box(slab.centre, slab.angle, slab.half_size);
+  Shape circle;
+  circle.type = Shape::Type::circle;
+  circle.radius = 0.05;
+  const int body = world.add_body(circle, BodyState{Vec<2>(0.5, 0.3), 0.0, Vec<2>::Zero(), 0.0}, properties(1.0, 0.5));
+  for (int n = 0; n < 2000; ++n) world.step(1e-3);
+  EXPECT_NEAR(world.state(body).centre.y(), 0.05, 1e-3);
+  EXPECT_NEAR(world.state(body).velocity.norm(), 0.0, 1e-3);
+}

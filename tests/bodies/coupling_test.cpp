@@ -1,0 +1,144 @@
+// The fluid-body coupling: body particles follow their body's pose; the load on a body is the
+// sum of the pair forces its particles feel; fluid + coupled body conserve momentum.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "impulse/bodies/body.hpp"
+#include "impulse/diagnostics/conservation.hpp"
+#include "impulse/fluid/eos_tait.hpp"
+#include "impulse/fluid/rates.hpp"
+#include "impulse/kernels/wendland_c2.hpp"
+#include "impulse/neighbours/neighbour_list.hpp"
+#include "impulse/scene/load_scene.hpp"
+#include "impulse/simulation.hpp"
+
+using namespace impulse;
+
+namespace {
+
+bodies::BodySpec square_body(double side, const Vec<2>& centre, bodies::Motion motion) {
+  bodies::BodySpec spec;
+  spec.name = "square";
+  spec.shape.type = bodies::Shape::Type::box;
+  spec.shape.min = centre.array() - 0.5 * side;
+  spec.shape.max = centre.array() + 0.5 * side;
+  spec.motion = std::move(motion);
+  return spec;
+}
+
+}  // namespace
+
+TEST(Coupling, BodyParticlesFollowThePoseExactly) {
+  std::vector<bodies::Body> bodies{bodies::make_body(square_body(0.2, Vec<2>(0.3, 0.4), bodies::Fixed{}), 0.02, 0)};
+  bodies::Body& body = bodies[0];
+  const std::size_t n = body.particle_offsets.size();
+  std::vector<std::int64_t> id(n);
+  for (std::size_t i = 0; i < n; ++i) id[i] = static_cast<std::int64_t>(n - 1 - i);  // any order
+  std::vector<Kind> kind(n, Kind::body);
+  std::vector<Vec<2>> position(n), velocity(n);
+  body.state = bodies::BodyState{Vec<2>(1.0, -0.5), 0.7, Vec<2>(0.2, -0.1), 3.0};
+  bodies::place_body_particles(bodies, id, kind, position, velocity);
+  const double c = std::cos(0.7), s = std::sin(0.7);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec<2> x0 = body.particle_offsets[static_cast<std::size_t>(id[i])];
+    const Vec<2> expected(1.0 + c * x0.x() - s * x0.y(), -0.5 + s * x0.x() + c * x0.y());
+    EXPECT_NEAR((position[i] - expected).norm(), 0.0, 1e-15);
+    const Vec<2> r = expected - Vec<2>(1.0, -0.5);
+    EXPECT_NEAR((velocity[i] - Vec<2>(0.2 - 3.0 * r.y(), -0.1 + 3.0 * r.x())).norm(), 0.0, 1e-14);
+    // Rigid: distances between particles are kept.
+    if (i > 0) EXPECT_NEAR((position[i] - position[0]).norm(),
+                           (body.particle_offsets[static_cast<std::size_t>(id[i])] -
+                            body.particle_offsets[static_cast<std::size_t>(id[0])]).norm(), 1e-14);
+  }
+}
+
+// The load from the pair pass and the body reduction against a brute-force double loop over
+// every (body particle, fluid particle) pair: pressure and artificial viscosity.
+TEST(Coupling, LoadIsTheSumOfThePairForces) {
+  const double dp = 0.02, h = 1.5 * dp;
+  std::vector<bodies::Body> bodies{bodies::make_body(square_body(0.2, Vec<2>(0.0, 0.0), bodies::Fixed{}), dp, 0)};
+  bodies[0].state.angular_velocity = 2.0;
+  ParticleSet<2> p;
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> jitter(-0.2, 0.2);
+  for (const auto& offset : bodies[0].particle_offsets) {
+    const Vec<2> x = bodies::point_position(bodies[0].state, offset);
+    p.add(x, bodies::point_velocity(bodies[0].state, x), 1000.0 + 5.0 * jitter(random), 1000.0 * dp * dp, Kind::body);
+  }
+  for (int j = 0; j < 20; ++j)
+    for (int i = 0; i < 20; ++i) {
+      const Vec<2> x(-0.2 + (i + 0.5) * dp, -0.2 + (j + 0.5) * dp);
+      if (x.cwiseAbs().maxCoeff() < 0.11) continue;  // the body
+      p.add(x, Vec<2>(jitter(random), jitter(random)), 1000.0 + 10.0 * jitter(random), 1000.0 * dp * dp, Kind::fluid);
+    }
+  const fluid::TaitEquationOfState eos{1000.0, 20.0, 7.0, 0.0};
+  fluid::apply_equation_of_state(eos, p.density, p.pressure, p.sound_speed);
+  const kernels::WendlandC2<2> kernel(h);
+  NeighbourList<2> neighbours(Vec<2>(-0.3, -0.3), Vec<2>(0.3, 0.3), kernel.support_radius(), 0.25 * h);
+  p.permute(neighbours.cell_order(p.position));
+  neighbours.build(p.position);
+  std::vector<double> density_rate(p.size()), signal(p.size());
+  std::vector<Vec<2>> acceleration(p.size());
+  const fluid::ArtificialViscosity viscosity{0.1, h};
+  const fluid::RatesInput<2> in{p.position, p.velocity, p.density, p.pressure, p.sound_speed, p.mass, p.kind, p.velocity};
+  fluid::continuity_and_momentum<2, fluid::NoCorrection>(kernel, viscosity, boundaries::OpenSpace<2>{}, neighbours, in,
+                                                         Vec<2>(0.0, -9.81), {density_rate, acceleration, signal});
+  bodies::sum_fluid_loads(p.id, p.kind, p.position, p.mass, acceleration, bodies);
+
+  Vec<2> force = Vec<2>::Zero();
+  double torque = 0.0, scale = 0.0;
+  for (std::size_t a = 0; a < p.size(); ++a) {
+    if (p.kind[a] != Kind::body) continue;
+    for (std::size_t b = 0; b < p.size(); ++b) {
+      if (p.kind[b] != Kind::fluid) continue;
+      const Vec<2> r_ab = p.position[a] - p.position[b];
+      const double r = r_ab.norm();
+      if (r >= kernel.support_radius()) continue;
+      const Vec<2> grad = kernel_gradient<2>(kernel, r_ab, r);
+      const fluid::Pair<2> pair{r_ab, p.velocity[a] - p.velocity[b], grad, r * r, p.density[a], p.density[b],
+                                p.sound_speed[a], p.sound_speed[b], p.mass[b]};
+      const double pressure = p.pressure[a] / (p.density[a] * p.density[a]) + p.pressure[b] / (p.density[b] * p.density[b]);
+      const Vec<2> f = p.mass[a] * (-p.mass[b] * pressure * grad + viscosity.acceleration(pair));
+      force += f;
+      scale += f.norm();
+      torque += p.position[a].x() * f.y() - p.position[a].y() * f.x();  // about the centre (0, 0)
+    }
+  }
+  EXPECT_GT(force.norm(), 1.0);  // a real load: the jittered pressures do not balance
+  EXPECT_NEAR((bodies[0].fluid_force - force).norm(), 0.0, 1e-12 * scale);
+  EXPECT_NEAR(bodies[0].fluid_torque, torque, 1e-12 * scale * 0.2);
+}
+
+// A coupled body pushed through a block of fluid, no gravity, no walls: what the body loses
+// the fluid gains, to round-off (predictor-corrector: Bullet gets exactly the half-step load
+// the fluid's corrector uses, with the opposite sign).
+TEST(Coupling, FluidPlusCoupledBodyConserveMomentum) {
+  const auto settings = parse_scene(nlohmann::json::parse(R"({
+    "domain": { "min": [-1, -1], "max": [1, 1] },
+    "particle_spacing": 0.02,
+    "kernel": "wendland_c2", "smoothing_length_ratio": 1.5,
+    "gravity": [0, 0],
+    "fluid_properties": { "sound_speed": 20 },
+    "viscosity": { "model": "artificial", "alpha": 0.1 },
+    "time": { "end": 1 },
+    "fluid": [ { "box": { "min": [-0.3, -0.3], "max": [0.3, 0.3] } } ],
+    "bodies": [ { "name": "plug", "box": { "min": [-0.2, -0.06], "max": [-0.08, 0.06] },
+                  "motion": { "type": "coupled", "density": 1200, "velocity": [1.0, 0.2], "angular_velocity": 2 } } ],
+    "output": { "directory": "unused", "interval": 1 }
+  })"), "pushed_body");
+  Simulation<2> sim(settings);
+  const double body_mass = 1200.0 * 0.12 * 0.12;
+  auto momentum = [&] {
+    return Vec<2>(diagnostics::measure_fluid(sim.particles(), Vec<2>::Zero(), 1000.0).momentum +
+                  body_mass * sim.bodies()[0].state.velocity);
+  };
+  const Vec<2> before = momentum();
+  const Vec<2> body_before = body_mass * sim.bodies()[0].state.velocity;
+  for (int n = 0; n < 200; ++n) sim.step();
+  const Vec<2> body_after = body_mass * sim.bodies()[0].state.velocity;
+  EXPECT_GT((body_after - body_before).norm(), 0.1 * body_before.norm());  // the fluid did slow it
+  EXPECT_LT((momentum() - before).norm(), 1e-12 * body_before.norm())
+      << "before " << before.transpose() << ", after " << momentum().transpose();
+}
