@@ -1,0 +1,127 @@
+// Prescribed motion laws evaluate as written; bad laws fail at load with a clear message.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "impulse/bodies/body.hpp"
+#include "impulse/errors.hpp"
+#include "impulse/scene/load_scene.hpp"
+
+using namespace impulse;
+using nlohmann::json;
+
+namespace {
+
+json scene_with_motion(const json& motion) {
+  json scene = json::parse(R"J({
+    "domain": { "min": [0, 0], "max": [2, 1] },
+    "particle_spacing": 0.01,
+    "fluid_properties": { "sound_speed": 15 },
+    "time": { "end": 1 },
+    "fluid": [ { "box": { "min": [0.3, 0], "max": [2, 0.21] } } ],
+    "walls": [ { "tank": { "min": [0, 0], "max": [2, 1] } } ],
+    "bodies": [ { "name": "box", "box": { "min": [0, 0.205], "max": [0.3, 0.605] } } ],
+    "output": { "directory": "unused", "interval": 1 }
+  })J");
+  scene["bodies"][0]["motion"] = motion;
+  return scene;
+}
+
+bodies::Body body_with(const json& motion) {
+  const auto settings = parse_scene(scene_with_motion(motion), "motion.json");
+  return bodies::make_body(settings.bodies[0], settings.particle_spacing, 0);
+}
+
+std::string error_of(const json& motion) {
+  try {
+    parse_scene(scene_with_motion(motion), "motion.json");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+// Steps a prescribed body as the simulation does: from the state at the start of each step.
+void advance(bodies::Body& body, double& t, double dt, int steps) {
+  for (int n = 0; n < steps; ++n) {
+    body.start = body.state;
+    body.state = bodies::prescribed_state(body, t, dt);
+    t += dt;
+    bodies::apply_stop_condition(body, t);
+  }
+}
+
+}  // namespace
+
+// Paper eq. (14), dY/dt = -1.03 sqrt(g D) (Y/D) sqrt(1 - Y/D), has the closed form
+// Y = D sech^2(k t / (2D) + atanh(sqrt(1 - Y0/D))), k = 1.03 sqrt(g D).
+TEST(MotionLaw, ScottRussellVelocityLawMatchesItsExactSolution) {
+  auto body = body_with(json::parse(R"J({ "type": "velocity",
+      "velocity": [0, "-1.03*sqrt(g*D)*(bottom/D)*sqrt(1-bottom/D)"], "constants": { "g": 9.81, "D": 0.21 } })J"));
+  const double D = 0.21, k = 1.03 * std::sqrt(9.81 * D), Y0 = 0.205;
+  double t = 0.0;
+  advance(body, t, 1e-4, 5000);
+  const double exact = D / std::pow(std::cosh(k * t / (2.0 * D) + std::atanh(std::sqrt(1.0 - Y0 / D))), 2);
+  const double bottom = body.vertical_extent(body.state).first;
+  EXPECT_NEAR(bottom / exact, 1.0, 1e-6) << "Y(" << t << ") = " << bottom << ", exact " << exact;
+  EXPECT_NEAR(body.state.centre.x(), 0.15, 1e-15);
+  const double speed = k * (exact / D) * std::sqrt(1.0 - exact / D);
+  EXPECT_NEAR(-body.state.velocity.y() / speed, 1.0, 1e-5);
+}
+
+TEST(MotionLaw, StopConditionFreezesTheBody) {
+  auto body = body_with(json::parse(R"J({ "type": "velocity", "velocity": [0, "-2*t"], "stop_when": "bottom < 0.1" })J"));
+  double t = 0.0;
+  advance(body, t, 1e-3, 1000);
+  // y = y0 - t^2 (the midpoint rule is exact for a velocity linear in t) until bottom < 0.1.
+  const double stop_time = std::ceil(std::sqrt(0.105) / 1e-3) * 1e-3;
+  EXPECT_NEAR(body.vertical_extent(body.state).first, 0.205 - stop_time * stop_time, 1e-12);
+  EXPECT_TRUE(body.stopped);
+  EXPECT_EQ(body.state.velocity.norm(), 0.0);
+}
+
+TEST(MotionLaw, TableIsInterpolatedLinearlyAndEndsAtRest) {
+  auto body = body_with(json::parse(R"J({ "type": "table", "t": [0, 0.1, 0.3], "dy": [0, -0.02, -0.1], "angle": [0, 0.1, 0.1] })J"));
+  double t = 0.0;
+  advance(body, t, 0.05, 1);
+  EXPECT_NEAR(body.state.centre.y(), 0.405 - 0.01, 1e-15);
+  EXPECT_NEAR(body.state.velocity.y(), -0.2, 1e-12);
+  EXPECT_NEAR(body.state.angle, 0.05, 1e-15);
+  advance(body, t, 0.05, 3);  // t = 0.2
+  EXPECT_NEAR(body.state.centre.y(), 0.405 - 0.06, 1e-15);
+  EXPECT_NEAR(body.state.velocity.y(), -0.4, 1e-12);
+  advance(body, t, 0.05, 4);  // past the end
+  EXPECT_NEAR(body.state.centre.y(), 0.405 - 0.1, 1e-15);
+  EXPECT_TRUE(body.stopped);
+  EXPECT_EQ(body.state.velocity.norm(), 0.0);
+}
+
+TEST(MotionLaw, SinusoidalAndRotationLaws) {
+  auto paddle = body_with(json::parse(R"J({ "type": "sinusoidal", "amplitude": [0.05, 0], "period": 2 })J"));
+  double t = 0.0;
+  advance(paddle, t, 0.25, 1);
+  EXPECT_NEAR(paddle.state.centre.x(), 0.15 + 0.05 * std::sin(pi / 4.0), 1e-15);
+  EXPECT_NEAR(paddle.state.velocity.x(), 0.05 * pi * std::cos(pi / 4.0), 1e-15);
+  auto flap = body_with(json::parse(R"J({ "type": "rotation", "pivot": [0.15, 0.205], "angular_velocity": 1.5 })J"));
+  t = 0.0;
+  advance(flap, t, 0.1, 2);
+  const double angle = 0.3;
+  EXPECT_NEAR(flap.state.angle, angle, 1e-15);
+  EXPECT_NEAR(flap.state.centre.x(), 0.15 - 0.2 * std::sin(angle), 1e-15);
+  EXPECT_NEAR(flap.state.centre.y(), 0.205 + 0.2 * std::cos(angle), 1e-15);
+  EXPECT_NEAR(flap.state.velocity.x(), -1.5 * 0.2 * std::cos(angle), 1e-14);
+}
+
+TEST(MotionLaw, BadLawsFailAtLoad) {
+  EXPECT_NE(error_of(json::parse(R"J({ "type": "velocity", "velocity": [0, "-1.03*sqrt(g*D"], "constants": { "g": 9.81, "D": 0.21 } })J"))
+                .find("motion.json: /bodies/0/motion/velocity/1: cannot parse the formula \"-1.03*sqrt(g*D\""),
+            std::string::npos);
+  EXPECT_NE(error_of(json::parse(R"J({ "type": "velocity", "velocity": [0, "-depth*t"] })J")).find("names available: t, x, y, angle, bottom, top"),
+            std::string::npos);
+  EXPECT_NE(error_of(json::parse(R"J({ "type": "table", "t": [0, 0.2, 0.1], "dy": [0, 1, 2] })J"))
+                .find("/bodies/0/motion: the times of a motion table must increase; entry 2"),
+            std::string::npos);
+  EXPECT_NE(error_of(json::parse(R"J({ "type": "coupled" })J")).find("exactly one of \"density\""), std::string::npos);
+  EXPECT_NE(error_of(json::parse(R"J({ "type": "falling" })J")).find("/bodies/0/motion/type"), std::string::npos);
+  EXPECT_NE(error_of(json::parse(R"J({ "type": "fixed", "speed": 1 })J")).find("speed"), std::string::npos);
+}
