@@ -37,6 +37,7 @@ add_library(impulse
   src/output/vtk_writer.cpp
   src/output/progress.cpp
   src/output/diagnostics_csv.cpp
+  src/output/body_csv.cpp
   src/run.cpp
   src/diagnostics/conservation.cpp
   src/bodies/shape.cpp

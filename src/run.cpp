@@ -9,6 +9,7 @@
 
 #include "impulse/diagnostics/conservation.hpp"
 #include "impulse/errors.hpp"
+#include "impulse/output/body_csv.hpp"
 #include "impulse/output/diagnostics_csv.hpp"
 #include "impulse/output/progress.hpp"
 #include "impulse/output/vtk_writer.hpp"
@@ -20,12 +21,20 @@ namespace {
 // Frames, their collections and diagnostics.csv in one output directory.
 class OutputSeries {
  public:
-  OutputSeries(const std::string& directory, const OutputSettings& settings)
+  OutputSeries(const std::string& directory, const OutputSettings& settings, const std::vector<bodies::Body>& bodies)
       : directory_(directory),
         settings_(settings),
         fluid_(directory + "/fluid.pvd"),
         boundary_(directory + "/boundary.pvd"),
-        diagnostics_(directory + "/diagnostics.csv") {}
+        diagnostics_(directory + "/diagnostics.csv") {
+    if (bodies.empty()) return;
+    std::filesystem::create_directories(directory + "/bodies");
+    for (const auto& body : bodies) {
+      const std::string base = directory + "/bodies/" + body.name;
+      body_series_.push_back({output::BodyCsv(base + ".csv"), output::PvdCollection(base + ".pvd"),
+                              output::PvdCollection(base + "_outline.pvd")});
+    }
+  }
 
   void write(Simulation<2>& sim) {
     const std::vector<double> vorticity = settings_.vorticity ? sim.vorticity() : std::vector<double>{};
@@ -38,6 +47,7 @@ class OutputSeries {
       output::write_particles_vtp(directory_ + "/" + name, sim.particles(), Kind::wall, settings_);
       boundary_.add(sim.time(), name);
     }
+    for (std::size_t b = 0; b < body_series_.size(); ++b) write_body(sim, b);
     diagnostics_.write({sim.time(), sim.last_time_step(), sim.step_count(), sim.particles().size(),
                         sim.removed_particles(), sim.correction_fallbacks(),
                         diagnostics::measure_fluid(sim.particles(), sim.settings().gravity,
@@ -46,6 +56,29 @@ class OutputSeries {
   }
 
  private:
+  // bodies/<name>.csv, and bodies/<name>_NNNNNN.vtp (particles) and _outline_NNNNNN.vtp.
+  void write_body(Simulation<2>& sim, std::size_t b) {
+    const auto& body = sim.bodies()[b];
+    auto& series = body_series_[b];
+    series.csv.write(sim.time(), body);
+    char name[64];
+    std::snprintf(name, sizeof name, "_%06d.vtp", frame_);
+    output::write_particles_vtp(directory_ + "/bodies/" + body.name + name, sim.particles(), Kind::body, settings_, {},
+                                {body.first_id, body.end_id});
+    series.particles.add(sim.time(), body.name + name);
+    std::vector<Vec<2>> outline;
+    for (const auto& offset : body.outline_offsets) outline.push_back(bodies::point_position(body.state, offset));
+    std::snprintf(name, sizeof name, "_outline_%06d.vtp", frame_);
+    output::write_outline_vtp(directory_ + "/bodies/" + body.name + name, outline);
+    series.outline.add(sim.time(), body.name + name);
+  }
+
+  struct BodySeries {
+    output::BodyCsv csv;
+    output::PvdCollection particles;
+    output::PvdCollection outline;
+  };
+  std::vector<BodySeries> body_series_;
   std::string directory_;
   OutputSettings settings_;
   output::PvdCollection fluid_;
@@ -79,7 +112,7 @@ RunSummary run(Simulation<2>& sim, const RunOptions& options, std::ostream& log)
   std::unique_ptr<OutputSeries> series;
   if (options.write_output)
     series = std::make_unique<OutputSeries>(prepare_directory(summary.output_directory, settings.file),
-                                            settings.output);
+                                            settings.output, sim.bodies());
   output::Progress progress(log, !options.quiet, isatty(STDERR_FILENO) == 1, settings.end_time);
 
   const auto start = std::chrono::steady_clock::now();

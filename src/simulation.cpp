@@ -155,14 +155,15 @@ void Simulation<Dim>::create_particles() {
 }
 
 // Bullet only when a body is coupled: the walls become static slabs, coupled bodies dynamic
-// prisms. Collision margin 0.1 dp (inside boxes and circles; around polygons).
+// prisms. Collision margin 0.1 dp; contact surfaces dp/2 out from the geometric ones (see
+// BulletWorld), so a body resting on a wall leaves one row of fluid room between them.
 template <int Dim>
 void Simulation<Dim>::create_bullet_world() {
   bool any_coupled = false;
   for (const auto& body : bodies_) any_coupled = any_coupled || body.coupled();
   if (!any_coupled) return;
   const double dp = settings_.particle_spacing;
-  bullet_ = std::make_unique<bodies::BulletWorld>(settings_.gravity, 0.1 * dp);
+  bullet_ = std::make_unique<bodies::BulletWorld>(settings_.gravity, 0.1 * dp, 0.5 * dp);
   for (const auto& wall : settings_.walls) {
     const double thickness = std::max(0.05, wall.layers * dp);
     const auto slabs = wall.tank ? bodies::tank_slabs(wall.tank->min, wall.tank->max, thickness)

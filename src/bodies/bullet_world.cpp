@@ -34,6 +34,7 @@ struct BulletWorld::Impl {
   std::vector<std::unique_ptr<btRigidBody>> bodies;
   std::vector<double> angle;  // unwrapped (Bullet's rotation only knows it modulo 2 pi)
   double margin = 0.0;
+  double offset = 0.0;
 
   ~Impl() {
     // The world refers to its objects: take them out before they are destroyed.
@@ -42,14 +43,16 @@ struct BulletWorld::Impl {
   }
 };
 
-BulletWorld::BulletWorld(const Vec<2>& gravity, double margin) : impl_(std::make_unique<Impl>()) {
+BulletWorld::BulletWorld(const Vec<2>& gravity, double margin, double contact_offset) : impl_(std::make_unique<Impl>()) {
   impl_->world.setGravity(btVector3(gravity.x(), gravity.y(), 0.0));
   impl_->margin = margin;
+  impl_->offset = contact_offset;
 }
 
 BulletWorld::~BulletWorld() = default;
 
-void BulletWorld::add_static_box(const Vec<2>& centre, double angle, const Vec<2>& half_size) {
+void BulletWorld::add_static_box(const Vec<2>& centre, double angle, const Vec<2>& half_size_geometric) {
+  const Vec<2> half_size = half_size_geometric.array() + impl_->offset;
   auto shape = std::make_unique<btBoxShape>(btVector3(half_size.x(), half_size.y(), half_depth));
   shape->setMargin(std::min(impl_->margin, 0.5 * half_size.minCoeff()));
   btRigidBody::btRigidBodyConstructionInfo info(0.0, nullptr, shape.get());
@@ -67,21 +70,23 @@ int BulletWorld::add_body(const Shape& shape, const BodyState& state, const Coup
   const Vec<2> c = centroid(shape);
   switch (shape.type) {
     case Shape::Type::box: {
-      const Vec<2> half = 0.5 * (shape.max - shape.min);
+      const Vec<2> half = (0.5 * (shape.max - shape.min)).array() + impl_->offset;
       collision = std::make_unique<btBoxShape>(btVector3(half.x(), half.y(), half_depth));
       collision->setMargin(std::min(impl_->margin, 0.5 * half.minCoeff()));
       break;
     }
-    case Shape::Type::circle:
-      collision = std::make_unique<btCylinderShapeZ>(btVector3(shape.radius, shape.radius, half_depth));
-      collision->setMargin(std::min(impl_->margin, 0.5 * shape.radius));
+    case Shape::Type::circle: {
+      const double radius = shape.radius + impl_->offset;
+      collision = std::make_unique<btCylinderShapeZ>(btVector3(radius, radius, half_depth));
+      collision->setMargin(std::min(impl_->margin, 0.5 * radius));
       break;
+    }
     case Shape::Type::polygon: {
       auto hull = std::make_unique<btConvexHullShape>();
       for (const auto& v : shape.vertices)
         for (double z : {-half_depth, half_depth}) hull->addPoint(btVector3(v.x() - c.x(), v.y() - c.y(), z), false);
       hull->recalcLocalAabb();
-      hull->setMargin(impl_->margin);
+      hull->setMargin(std::max(impl_->margin, impl_->offset));
       collision = std::move(hull);
       break;
     }

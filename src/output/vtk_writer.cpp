@@ -18,8 +18,22 @@
 
 namespace impulse::output {
 
+namespace {
+
+void write_polydata(const std::string& path, vtkPolyData* poly) {
+  vtkNew<vtkXMLPolyDataWriter> writer;
+  writer->SetFileName(path.c_str());
+  writer->SetInputData(poly);
+  writer->SetDataModeToAppended();
+  writer->EncodeAppendedDataOff();
+  writer->SetCompressorTypeToZLib();
+  if (writer->Write() != 1) throw SimulationError("cannot write " + path);
+}
+
+}  // namespace
+
 void write_particles_vtp(const std::string& path, const ParticleSet<2>& p, Kind kind, const OutputSettings& fields,
-                         std::span<const double> vorticity) {
+                         std::span<const double> vorticity, IdRange ids) {
   const bool with_vorticity = fields.vorticity && vorticity.size() == p.size();
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
@@ -33,7 +47,7 @@ void write_particles_vtp(const std::string& path, const ParticleSet<2>& p, Kind 
   density->SetName("density");
   id->SetName("id");
   for (std::size_t i = 0; i < p.size(); ++i) {
-    if (p.kind[i] != kind) continue;
+    if (p.kind[i] != kind || p.id[i] < ids.first || p.id[i] >= ids.end) continue;
     const vtkIdType point = points->InsertNextPoint(p.position[i].x(), p.position[i].y(), 0.0);
     vertices->InsertNextCell(1, &point);
     if (fields.velocity) velocity->InsertNextTuple3(p.velocity[i].x(), p.velocity[i].y(), 0.0);
@@ -51,14 +65,20 @@ void write_particles_vtp(const std::string& path, const ParticleSet<2>& p, Kind 
   if (fields.id) poly->GetPointData()->AddArray(id);
   if (with_vorticity) poly->GetPointData()->AddArray(omega);
   if (fields.velocity) poly->GetPointData()->SetActiveVectors("velocity");
+  write_polydata(path, poly);
+}
 
-  vtkNew<vtkXMLPolyDataWriter> writer;
-  writer->SetFileName(path.c_str());
-  writer->SetInputData(poly);
-  writer->SetDataModeToAppended();
-  writer->EncodeAppendedDataOff();
-  writer->SetCompressorTypeToZLib();
-  if (writer->Write() != 1) throw SimulationError("cannot write " + path);
+void write_outline_vtp(const std::string& path, std::span<const Vec<2>> outline) {
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  vtkNew<vtkCellArray> lines;
+  lines->InsertNextCell(static_cast<vtkIdType>(outline.size() + 1));
+  for (const auto& x : outline) lines->InsertCellPoint(points->InsertNextPoint(x.x(), x.y(), 0.0));
+  lines->InsertCellPoint(0);  // closed
+  vtkNew<vtkPolyData> poly;
+  poly->SetPoints(points);
+  poly->SetLines(lines);
+  write_polydata(path, poly);
 }
 
 void PvdCollection::add(double time, const std::string& file) {

@@ -13,9 +13,13 @@ namespace impulse::bodies {
 
 class BulletWorld {
  public:
-  // `margin`: Bullet's collision margin, m. Boxes and circles keep it inside their surface;
-  // a polygon's convex hull grows by it, so it should be a small fraction of dp.
-  BulletWorld(const Vec<2>& gravity, double margin);
+  // `margin`: Bullet's collision margin (m), kept inside boxes and circles. `contact_offset`
+  // (m): every collision surface, walls' and bodies', lies this far out from the geometric one
+  // (a polygon's hull is rounded out by it, with at least `margin`). In the SPH scene it is
+  // dp/2: bodies then stop a spacing short of walls and of each other, the room one row of fluid
+  // particles needs between the boundary particles' rows, which sit dp/2 inside each surface;
+  // with no room, fluid caught under a landing body is crushed.
+  BulletWorld(const Vec<2>& gravity, double margin, double contact_offset = 0.0);
   ~BulletWorld();
   BulletWorld(const BulletWorld&) = delete;
   BulletWorld& operator=(const BulletWorld&) = delete;

@@ -2,6 +2,8 @@
 // ParaView output: one VTK XML PolyData file (.vtp, binary appended, zlib-compressed) per
 // output time and particle kind, with one vertex cell per point so ParaView draws the points
 // on Apply, and a .pvd collection per kind that opens the whole run as a time series.
+#include <cstdint>
+#include <limits>
 #include <span>
 #include <string>
 #include <utility>
@@ -14,8 +16,16 @@ namespace impulse::output {
 
 // Writes the particles of one kind; `fields` picks the point data arrays. `vorticity` (one
 // value per particle, s^-1) is written when the fields ask for it.
+// With `ids`, only the particles whose id lies in [first, end) (one body's).
+struct IdRange {
+  std::int64_t first = 0;
+  std::int64_t end = std::numeric_limits<std::int64_t>::max();
+};
 void write_particles_vtp(const std::string& path, const ParticleSet<2>& particles, Kind kind,
-                         const OutputSettings& fields, std::span<const double> vorticity = {});
+                         const OutputSettings& fields, std::span<const double> vorticity = {}, IdRange ids = {});
+
+// A closed outline (a body's surface) as one polyline cell.
+void write_outline_vtp(const std::string& path, std::span<const Vec<2>> outline);
 
 // A .pvd time collection, rewritten after every added frame so an interrupted run stays readable.
 class PvdCollection {

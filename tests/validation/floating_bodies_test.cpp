@@ -1,0 +1,111 @@
+// Two-way coupling against Archimedes: boxes of 500 and 800 kg/m^3 released in still water
+// settle to the draft that carries their weight, (rho_body / rho_water) x height, within 5 %;
+// a dense cylinder sinks and comes to rest on the bottom without entering it. No fluid
+// particle ends inside a body.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "impulse/scene/load_scene.hpp"
+#include "impulse/simulation.hpp"
+
+using namespace impulse;
+
+namespace {
+
+// Fluid particles inside a body's outline now.
+std::size_t fluid_inside(const Simulation<2>& sim, const bodies::Body& body, const bodies::Shape& shape) {
+  std::size_t inside = 0;
+  const auto& p = sim.particles();
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.kind[i] != Kind::fluid) continue;
+    // Back to the body frame, then test against the shape as given at t = 0.
+    const Vec<2> local = bodies::rotation(-body.state.angle) * (p.position[i] - body.state.centre) + body.initial.centre;
+    inside += bodies::contains(shape, local);
+  }
+  return inside;
+}
+
+// The free surface: mean over columns of width dp in [x0, x1] of the highest fluid particle + dp/2.
+double water_level(const Simulation<2>& sim, double x0, double x1) {
+  const double dp = sim.settings().particle_spacing;
+  const int columns = static_cast<int>(std::round((x1 - x0) / dp));
+  std::vector<double> top(static_cast<std::size_t>(columns), -1e9);
+  const auto& p = sim.particles();
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.kind[i] != Kind::fluid || p.position[i].x() < x0 || p.position[i].x() >= x1) continue;
+    auto& t = top[static_cast<std::size_t>(std::min(columns - 1, static_cast<int>((p.position[i].x() - x0) / dp)))];
+    t = std::max(t, p.position[i].y() + 0.5 * dp);
+  }
+  double sum = 0.0;
+  for (double t : top) sum += t;
+  return sum / columns;
+}
+
+}  // namespace
+
+TEST(FloatingBodies, BoxesSettleToTheArchimedesDraft) {
+  const auto settings = load_scene(IMPULSE_SOURCE_DIR "/scenes/floating_boxes_2d.json");
+  Simulation<2> sim(settings);
+  const double height = 0.15;
+  const std::array<double, 2> density{500.0, 800.0};
+  std::array<double, 2> draft_sum{0.0, 0.0};
+  int samples = 0;
+  double next_sample = 2.0;
+  while (sim.time() < 3.0) {
+    sim.step();
+    if (sim.time() < next_sample) continue;
+    next_sample += 0.01;
+    // The level away from the boxes (and from the side walls), averaged over the last second.
+    const double level = (water_level(sim, 0.05, 0.15) + water_level(sim, 0.7, 0.9) + water_level(sim, 1.45, 1.55)) / 3.0;
+    for (std::size_t b = 0; b < 2; ++b) draft_sum[b] += level - sim.bodies()[b].vertical_extent(sim.bodies()[b].state).first;
+    ++samples;
+  }
+  for (std::size_t b = 0; b < 2; ++b) {
+    const double draft = draft_sum[b] / samples, expected = density[b] / 1000.0 * height;
+    std::printf("%s box (%.0f kg/m^3), dp = %.3f m: mean draft over 2-3 s %.5f m, Archimedes %.5f m (%+.2f %%), "
+                "angle %.2e rad, %zu fluid particles inside\n",
+                sim.bodies()[b].name.c_str(), density[b], settings.particle_spacing, draft, expected,
+                100.0 * (draft / expected - 1.0), sim.bodies()[b].state.angle,
+                fluid_inside(sim, sim.bodies()[b], settings.bodies[b].shape));
+    EXPECT_NEAR(draft / expected, 1.0, 0.05) << sim.bodies()[b].name;
+    EXPECT_EQ(fluid_inside(sim, sim.bodies()[b], settings.bodies[b].shape), 0u);
+  }
+  EXPECT_EQ(sim.removed_particles(), 0);
+}
+
+TEST(FloatingBodies, DenseCylinderSinksAndRestsOnTheBottom) {
+  const auto settings = parse_scene(nlohmann::json::parse(R"({
+    "domain": { "min": [0, 0], "max": [0.6, 0.4] },
+    "particle_spacing": 0.008,
+    "kernel": "wendland_c2", "smoothing_length_ratio": 1.4142,
+    "fluid_properties": { "sound_speed": { "times_sqrt_g_depth": 10, "depth": 0.25 } },
+    "viscosity": { "model": "artificial", "alpha": 0.05 },
+    "time": { "end": 1.2 },
+    "fluid": [ { "box": { "min": [0, 0], "max": [0.6, 0.25] } } ],
+    "walls": [ { "tank": { "min": [0, 0], "max": [0.6, 0.4] } } ],
+    "bodies": [ { "name": "cylinder", "circle": { "center": [0.3, 0.15], "radius": 0.04 },
+                  "motion": { "type": "coupled", "density": 2000 } } ],
+    "output": { "directory": "unused", "interval": 1 }
+  })"), "dense_cylinder");
+  Simulation<2> sim(settings);
+  const double dp = settings.particle_spacing, radius = 0.04;
+  double lowest_body_particle = 1e9;
+  while (sim.time() < 1.2) {
+    sim.step();
+    const auto& p = sim.particles();
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if (p.kind[i] == Kind::body) lowest_body_particle = std::min(lowest_body_particle, p.position[i].y());
+  }
+  const auto& cylinder = sim.bodies()[0];
+  std::printf("dense cylinder, dp = %.3f m: centre at y = %.5f m (radius %.3f m), speed %.2e m/s, lowest body "
+              "particle ever at y = %.5f m, %zu fluid particles inside\n",
+              dp, cylinder.state.centre.y(), radius, cylinder.state.velocity.norm(), lowest_body_particle,
+              fluid_inside(sim, cylinder, settings.bodies[0].shape));
+  // Resting on the floor (y = 0), one spacing above it (Bullet's contact surfaces lie dp/2 out).
+  EXPECT_NEAR(cylinder.state.centre.y(), radius + dp, 0.1 * dp);
+  EXPECT_LT(cylinder.state.velocity.norm(), 0.01);
+  EXPECT_GT(lowest_body_particle, 0.4 * dp);  // its first ring, dp/2 inside, never went through the floor
+  EXPECT_EQ(fluid_inside(sim, cylinder, settings.bodies[0].shape), 0u);
+}
