@@ -17,11 +17,21 @@ void print_check(const impulse::Simulation<2>& sim) {
   const auto& s = sim.settings();
   const auto& p = sim.particles();
   const std::size_t fluid = p.count(impulse::Kind::fluid);
-  const std::size_t walls = p.size() - fluid;
+  const std::size_t walls = p.count(impulse::Kind::wall);
+  const std::size_t body_particles = p.count(impulse::Kind::body);
   // Per particle: SoA state, rates, the start-of-step snapshot; plus ~40 neighbour entries.
   const double bytes_per_particle = 2 * 16 + 4 * 8 + 8 + 8 + 1 + 8 + 16 + 16 + 8 + 40 * 4 + 8;
   std::printf("scene        %s (%s)\n", s.name.c_str(), s.file.c_str());
-  std::printf("particles    %zu fluid, %zu wall, %zu total\n", fluid, walls, p.size());
+  if (body_particles == 0)
+    std::printf("particles    %zu fluid, %zu wall, %zu total\n", fluid, walls, p.size());
+  else
+    std::printf("particles    %zu fluid, %zu wall, %zu body, %zu total\n", fluid, walls, body_particles, p.size());
+  for (const auto& body : sim.bodies()) {
+    const auto* coupled = std::get_if<impulse::bodies::Coupled>(&body.motion);
+    std::printf("body         %s: %lld particles, centroid (%.6g, %.6g) m, %s\n", body.name.c_str(),
+                static_cast<long long>(body.end_id - body.first_id), body.initial.centre.x(), body.initial.centre.y(),
+                coupled ? ("coupled, mass " + std::to_string(coupled->mass) + " kg per m of depth").c_str() : "prescribed");
+  }
   std::printf("dp           %.6g m, h = %.6g m (h/dp = %.3g), kernel support %.6g m\n", s.particle_spacing,
               s.smoothing_length(), s.smoothing_length_ratio, sim.neighbours().support_radius());
   std::printf("c0           %.6g m/s, rho0 = %.6g kg/m^3, gamma = %.3g\n", s.sound_speed, s.reference_density, s.gamma);

@@ -64,7 +64,7 @@ TEST(FloatingBodies, BoxesSettleToTheArchimedesDraft) {
   }
   for (std::size_t b = 0; b < 2; ++b) {
     const double draft = draft_sum[b] / samples, expected = density[b] / 1000.0 * height;
-    std::printf("%s box (%.0f kg/m^3), dp = %.3f m: mean draft over 2-3 s %.5f m, Archimedes %.5f m (%+.2f %%), "
+    std::printf("%s box (%.0f kg/m^3), dp = %.4f m: mean draft over 2-3 s %.5f m, Archimedes %.5f m (%+.2f %%), "
                 "angle %.2e rad, %zu fluid particles inside\n",
                 sim.bodies()[b].name.c_str(), density[b], settings.particle_spacing, draft, expected,
                 100.0 * (draft / expected - 1.0), sim.bodies()[b].state.angle,
