@@ -40,3 +40,22 @@ TEST_P(Threads, OneAndTwoThreadsAgree) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Integrators, Threads, ::testing::Values("predictor_corrector", "verlet"));
+
+// Coupled bodies: the fluid's load is reduced serially in particle order, and Bullet runs on one
+// thread, so the bodies' states are the same bits on 1 and 2 threads.
+TEST(Threads, CoupledBodiesAgreeBitForBit) {
+  auto body_states = [](int threads) {
+    omp_set_num_threads(threads);
+    Simulation<2> sim(load_scene(IMPULSE_SOURCE_DIR "/scenes/floating_boxes_2d.json", {"/particle_spacing=0.02"}));
+    for (int n = 0; n < 300; ++n) sim.step();
+    std::vector<double> values;
+    for (const auto& body : sim.bodies())
+      values.insert(values.end(), {body.state.centre.x(), body.state.centre.y(), body.state.velocity.y(),
+                                   body.fluid_force.x(), body.fluid_force.y(), body.fluid_torque});
+    return values;
+  };
+  const auto one = body_states(1);
+  const auto two = body_states(2);
+  EXPECT_EQ(one, two);
+  EXPECT_NE(one[1], 0.4375);  // the light box did move
+}
