@@ -26,6 +26,13 @@ TEST_P(ShippedScene, RunsAFewSteps) {
   EXPECT_TRUE(fs::exists(options.output_directory + "/fluid_000000.vtp"));
   EXPECT_TRUE(fs::exists(options.output_directory + "/diagnostics.csv"));
   EXPECT_EQ(sim.removed_particles(), 0);
+  for (const auto& body : sim.bodies()) {
+    const std::string base = options.output_directory + "/bodies/" + body.name;
+    EXPECT_TRUE(fs::exists(base + ".csv"));
+    EXPECT_TRUE(fs::exists(base + ".pvd"));
+    EXPECT_TRUE(fs::exists(base + "_000000.vtp"));
+    EXPECT_TRUE(fs::exists(base + "_outline_000000.vtp"));
+  }
 }
 
 static std::vector<std::string> shipped_scenes() {

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <vtkCellArray.h>
 #include <vtkDataArray.h>
+#include <vtkIdList.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
@@ -58,4 +59,33 @@ TEST(VtkOutput, FluidFrameReadsBackWithVtk) {
   std::stringstream pvd_text;
   pvd_text << collection.rdbuf();
   EXPECT_NE(pvd_text.str().find("timestep=\"0.01\" group=\"\" part=\"0\" file=\"fluid_000001.vtp\""), std::string::npos);
+}
+
+// A body's frame: only its particles (by id range), and its outline as one closed polyline.
+TEST(VtkOutput, BodyParticlesAndOutlineReadBackWithVtk) {
+  ParticleSet<2> p;
+  for (int i = 0; i < 5; ++i) p.add(Vec<2>(0.1 * i, 0.0), Vec<2>::Zero(), 1000.0, 0.4, Kind::body);
+  const std::string dir = testing::TempDir() + "impulse_vtk_body";
+  std::filesystem::create_directories(dir);
+  output::write_particles_vtp(dir + "/box_000000.vtp", p, Kind::body, OutputSettings{}, {}, {1, 4});
+  const std::vector<Vec<2>> square{Vec<2>(0, 0), Vec<2>(1, 0), Vec<2>(1, 1), Vec<2>(0, 1)};
+  output::write_outline_vtp(dir + "/box_outline_000000.vtp", square);
+
+  vtkNew<vtkXMLPolyDataReader> particles;
+  particles->SetFileName((dir + "/box_000000.vtp").c_str());
+  particles->Update();
+  ASSERT_EQ(particles->GetOutput()->GetNumberOfPoints(), 3);  // ids 1, 2, 3
+  EXPECT_DOUBLE_EQ(particles->GetOutput()->GetPointData()->GetArray("id")->GetComponent(0, 0), 1.0);
+
+  vtkNew<vtkXMLPolyDataReader> outline;
+  outline->SetFileName((dir + "/box_outline_000000.vtp").c_str());
+  outline->Update();
+  vtkPolyData* poly = outline->GetOutput();
+  ASSERT_EQ(poly->GetNumberOfPoints(), 4);
+  ASSERT_EQ(poly->GetNumberOfLines(), 1);
+  vtkNew<vtkIdList> ids;
+  poly->GetLines()->InitTraversal();
+  poly->GetLines()->GetNextCell(ids);
+  ASSERT_EQ(ids->GetNumberOfIds(), 5);
+  EXPECT_EQ(ids->GetId(0), ids->GetId(4));  // closed
 }
