@@ -88,3 +88,29 @@ TEST(BulletWorld, BodyRestsOnTankFloor) {
   EXPECT_NEAR(world.state(body).centre.y(), 0.05, 1e-3);
   EXPECT_NEAR(world.state(body).velocity.norm(), 0.0, 1e-3);
 }
+
+// Two bodies collide through Bullet: the contact impulses are equal and opposite (momentum kept),
+// and the bodies do not pass through each other (contact surfaces `contact_offset` out).
+TEST(BulletWorld, BodiesCollideAndKeepMomentum) {
+  const double offset = 0.0025;
+  BulletWorld world(Vec<2>::Zero(), 1e-3, offset);
+  Shape circle;
+  circle.type = Shape::Type::circle;
+  circle.radius = 0.05;
+  const int a = world.add_body(circle, BodyState{Vec<2>(0.0, 0.0), 0.0, Vec<2>(1.0, 0.0), 0.0}, properties(2.0, 0.0));
+  const int b = world.add_body(box(0.1, 0.1), BodyState{Vec<2>(0.3, 0.01), 0.0, Vec<2>::Zero(), 0.0}, properties(1.0, 0.0));
+  double closest = 1e9;
+  for (int n = 0; n < 1000; ++n) {
+    world.step(1e-3);
+    closest = std::min(closest, world.state(b).centre.x() - world.state(a).centre.x());
+  }
+  const Vec<2> momentum = 2.0 * world.state(a).velocity + 1.0 * world.state(b).velocity;
+  std::printf("collision: momentum (%.15f, %.3e), closest centre distance %.5f m\n", momentum.x(), momentum.y(), closest);
+  EXPECT_NEAR(momentum.x(), 2.0, 1e-9);
+  EXPECT_NEAR(momentum.y(), 0.0, 1e-9);
+  // No restitution: a plastic collision, both leave at about the common speed 2/3 m/s (Bullet's
+  // penetration recovery separates them a little: measured 0.657 and 0.685 m/s).
+  EXPECT_NEAR(world.state(a).velocity.x(), 2.0 / 3.0, 0.05 * 2.0 / 3.0);
+  EXPECT_NEAR(world.state(b).velocity.x(), 2.0 / 3.0, 0.05 * 2.0 / 3.0);
+  EXPECT_GT(closest, 0.05 + 0.05 + 2.0 * offset - 2e-3);     // surfaces (offset out) never overlapped by more than 2 mm
+}
