@@ -51,6 +51,7 @@ BodyState table_state(const Body& body, const TableMotion& table, double t) {
 }  // namespace
 
 std::pair<double, double> Body::vertical_extent(const BodyState& s) const {
+  if (circle_radius > 0.0) return {s.centre.y() - circle_radius, s.centre.y() + circle_radius};
   double low = std::numeric_limits<double>::infinity(), high = -low;
   for (const auto& offset : outline_offsets) {
     const double y = point_position(s, offset).y();
@@ -67,6 +68,7 @@ Body make_body(const BodySpec& spec, double dp, std::int64_t first_id) {
   const Vec<2> c = centroid(spec.shape);
   for (const auto& x : body_points(spec.shape, spec.layers, dp)) body.particle_offsets.push_back(x - c);
   for (const auto& x : outline(spec.shape, dp)) body.outline_offsets.push_back(x - c);
+  if (spec.shape.type == Shape::Type::circle) body.circle_radius = spec.shape.radius;
   body.first_id = first_id;
   body.end_id = first_id + static_cast<std::int64_t>(body.particle_offsets.size());
   body.initial.centre = c;

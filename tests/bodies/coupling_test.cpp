@@ -142,3 +142,18 @@ TEST(Coupling, FluidPlusCoupledBodyConserveMomentum) {
   EXPECT_LT((momentum() - before).norm(), 1e-12 * body_before.norm())
       << "before " << before.transpose() << ", after " << momentum().transpose();
 }
+
+// The lowest and highest points of a body (the `bottom`, `top` of motion laws and of
+// bodies/<name>.csv): exact for a circle, the outline's vertices otherwise.
+TEST(Coupling, VerticalExtentOfABody) {
+  bodies::BodySpec spec = square_body(0.2, Vec<2>(0.0, 0.0), bodies::Fixed{});
+  spec.shape.type = bodies::Shape::Type::circle;
+  spec.shape.center = Vec<2>(0.5, 0.365);
+  spec.shape.radius = 0.055;
+  const auto circle = bodies::make_body(spec, 0.005, 0);  // 69 outline vertices: none at the bottom
+  EXPECT_DOUBLE_EQ(circle.vertical_extent(circle.state).first, 0.31);
+  EXPECT_DOUBLE_EQ(circle.vertical_extent(circle.state).second, 0.42);
+  auto square = bodies::make_body(square_body(0.2, Vec<2>(0.0, 0.0), bodies::Fixed{}), 0.02, 0);
+  square.state.angle = pi / 4.0;  // on its corner
+  EXPECT_NEAR(square.vertical_extent(square.state).first, -0.1 * std::sqrt(2.0), 1e-15);
+}

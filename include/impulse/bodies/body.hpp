@@ -30,6 +30,7 @@ struct Body {
   std::int64_t first_id = 0, end_id = 0;  // its particles have ids in [first_id, end_id)
   std::vector<Vec<2>> particle_offsets;   // body frame, from the centre
   std::vector<Vec<2>> outline_offsets;
+  double circle_radius = 0.0;             // circles: their extent is exact, not the outline's
   Vec<2> fluid_force = Vec<2>::Zero();    // N per metre of depth
   double fluid_torque = 0.0;              // N m per metre of depth, about the centre
   bool stopped = false;
