@@ -1,6 +1,7 @@
 #include "impulse/bodies/body.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -13,10 +14,15 @@ struct overloaded : Fs... {
   using Fs::operator()...;
 };
 
+// The values of a VelocityLaw's variables t, x, y, angle, bottom, top (scene/load_bodies.cpp).
+std::array<double, 6> law_arguments(const Body& body, const BodyState& s, double t) {
+  const auto [bottom, top] = body.vertical_extent(s);
+  return {t, s.centre.x(), s.centre.y(), s.angle, bottom, top};
+}
+
 // The velocity a VelocityLaw gives in state s at time t.
 BodyState law_rates(const Body& body, const VelocityLaw& law, const BodyState& s, double t) {
-  const auto [bottom, top] = body.vertical_extent(s);
-  const std::vector<double> arguments{t, s.centre.x(), s.centre.y(), s.angle, bottom, top};
+  const auto arguments = law_arguments(body, s, t);
   BodyState rates = s;
   for (int d = 0; d < 2; ++d) rates.velocity[d] = law.velocity[d] ? law.velocity[d]->evaluate(arguments) : 0.0;
   rates.angular_velocity = law.angular_velocity ? law.angular_velocity->evaluate(arguments) : 0.0;
@@ -76,10 +82,10 @@ Body make_body(const BodySpec& spec, double dp, std::int64_t first_id) {
     body.initial.velocity = coupled->velocity.cwiseProduct(coupled->linear_factor());
     body.initial.angular_velocity = coupled->angular_velocity * coupled->angular_factor();
   }
+  // `initial` stays the pose the shape gives (tables and closed-form laws are relative to it);
+  // a prescribed body starts where its law puts it at t = 0.
   body.start = body.state = body.initial;
   if (!body.coupled()) body.state = body.start = prescribed_state(body, 0.0, 0.0);
-  body.initial.velocity = body.state.velocity;
-  body.initial.angular_velocity = body.state.angular_velocity;
   return body;
 }
 
@@ -140,9 +146,7 @@ void apply_stop_condition(Body& body, double t) {
   if (const auto* table = std::get_if<TableMotion>(&body.motion)) {
     body.stopped = t >= table->time.back();
   } else if (const auto* law = std::get_if<VelocityLaw>(&body.motion); law && law->stop_when) {
-    const auto [bottom, top] = body.vertical_extent(body.state);
-    const auto& s = body.state;
-    body.stopped = law->stop_when->evaluate({t, s.centre.x(), s.centre.y(), s.angle, bottom, top}) != 0.0;
+    body.stopped = law->stop_when->evaluate(law_arguments(body, body.state, t)) != 0.0;
   }
   if (body.stopped) body.state = at_rest(body.state);
 }

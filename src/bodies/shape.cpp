@@ -162,20 +162,13 @@ std::vector<Point> body_points(const Shape& s, int layers, double dp) {
   }
   for (int k = 0; k < layers; ++k)
     for (std::size_t e = 0; e < v.size(); ++e) {
-      const Point a = v[e], b = v[(e + 1) % v.size()];
-      const double length = (b - a).norm();
-      const Point t = (b - a) / length;
-      const Point inward(-t.y(), t.x());
-      const int n = std::max(1, static_cast<int>(std::round(length / dp)));
-      for (int i = 0; i < n; ++i) {
-        const Point x = a + (i + 0.5) * (length / n) * t + (k + 0.5) * dp * inward;
-        if (!scene::point_in_polygon(x, v) || distance_to_outline(x, v) < (k + 0.5) * dp - 0.25 * dp) continue;
-        bool crowded = false;
-        for (const Point& y : points) crowded = crowded || (x - y).squaredNorm() < 0.25 * dp * dp;
-        if (!crowded) points.push_back(x);
-      }
+      std::vector<Point> row;
+      scene::add_layered_segment(v[e], v[(e + 1) % v.size()], false, k, k + 1, dp, row);  // left: inside
+      for (const Point& x : row)
+        if (scene::point_in_polygon(x, v) && distance_to_outline(x, v) >= (k + 0.5) * dp - 0.25 * dp)
+          points.push_back(x);
     }
-  return points;
+  return scene::keep_apart(points, 0.5 * dp);
 }
 
 }  // namespace impulse::bodies

@@ -32,7 +32,7 @@ Expression::Expression(const std::string& text, const std::vector<std::string>& 
 
 Expression::~Expression() = default;
 
-double Expression::evaluate(const std::vector<double>& values) const {
+double Expression::evaluate(std::span<const double> values) const {
   for (std::size_t k = 0; k < variable_count_ && k < values.size(); ++k) variables_[k] = values[k];
   return parser_->Eval();
 }

@@ -1,5 +1,6 @@
 #include "impulse/scene/geometry.hpp"
 
+#include <array>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -53,8 +54,10 @@ class PointHash {
   std::unordered_map<long long, std::vector<Point>> cells_;
 };
 
-void add_layered_segment(const Point& a, const Point& b, bool solid_on_right, int layers, double dp,
-                         std::vector<Point>& out) {
+}  // namespace
+
+void add_layered_segment(const Point& a, const Point& b, bool solid_on_right, int first_layer, int end_layer,
+                         double dp, std::vector<Point>& out) {
   const Point along = b - a;
   const double length = along.norm();
   if (length == 0.0) return;
@@ -63,13 +66,26 @@ void add_layered_segment(const Point& a, const Point& b, bool solid_on_right, in
   const Point outward = solid_on_right ? right : Point(-right);
   const int n = std::max(1, static_cast<int>(std::round(length / dp)));
   const double spacing = length / n;
-  for (int k = 0; k < layers; ++k)
+  for (int k = first_layer; k < end_layer; ++k)
     for (int i = 0; i < n; ++i)
       out.push_back(a + (i + 0.5) * spacing * t + (k + 0.5) * dp * outward);
 }
 
+std::vector<Point> keep_apart(const std::vector<Point>& candidates, double distance) {
+  std::vector<Point> points;
+  PointHash seen(2.0 * distance);
+  for (const Point& x : candidates)
+    if (!seen.any_within(x, distance)) {
+      seen.insert(x);
+      points.push_back(x);
+    }
+  return points;
+}
+
+namespace {
+
 double evaluate_finite(const Expression& formula, const Point& x, const std::string& file, const std::string& path) {
-  const double value = formula.evaluate({x.x(), x.y()});
+  const double value = formula.evaluate(std::array{x.x(), x.y()});
   if (!std::isfinite(value))
     throw InputError(file, path,
                      "the formula \"" + formula.text() + "\" gives " + std::to_string(value) + " at (" +
@@ -128,19 +144,12 @@ std::vector<Point> wall_points(const Settings<2>& s) {
       }
     } else {
       for (std::size_t i = 0; i + 1 < wall.polyline.size(); ++i)
-        add_layered_segment(wall.polyline[i], wall.polyline[i + 1], wall.solid_on_right, wall.layers, dp,
+        add_layered_segment(wall.polyline[i], wall.polyline[i + 1], wall.solid_on_right, 0, wall.layers, dp,
                             candidates);
     }
   }
   // Where walls meet, layers overlap: keep the first of points closer than dp/2.
-  std::vector<Point> points;
-  PointHash seen(dp);
-  for (const Point& x : candidates)
-    if (!seen.any_within(x, 0.5 * dp)) {
-      seen.insert(x);
-      points.push_back(x);
-    }
-  return points;
+  return keep_apart(candidates, 0.5 * dp);
 }
 
 FluidPoints fluid_points(const Settings<2>& s, const std::vector<Point>& walls) {

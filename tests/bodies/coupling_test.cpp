@@ -48,9 +48,11 @@ TEST(Coupling, BodyParticlesFollowThePoseExactly) {
     const Vec<2> r = expected - Vec<2>(1.0, -0.5);
     EXPECT_NEAR((velocity[i] - Vec<2>(0.2 - 3.0 * r.y(), -0.1 + 3.0 * r.x())).norm(), 0.0, 1e-14);
     // Rigid: distances between particles are kept.
-    if (i > 0) EXPECT_NEAR((position[i] - position[0]).norm(),
-                           (body.particle_offsets[static_cast<std::size_t>(id[i])] -
-                            body.particle_offsets[static_cast<std::size_t>(id[0])]).norm(), 1e-14);
+    if (i > 0) {
+      EXPECT_NEAR((position[i] - position[0]).norm(),
+                  (body.particle_offsets[static_cast<std::size_t>(id[i])] -
+                   body.particle_offsets[static_cast<std::size_t>(id[0])]).norm(), 1e-14);
+    }
   }
 }
 

@@ -12,7 +12,7 @@
 // like fluid; their own density rate sums over fluid neighbours only (boundary particles do
 // not interact with each other). Wall particles get no acceleration; a body particle gets the
 // acceleration its fluid neighbours give it, without gravity and with the uncorrected
-// gradient: the same pair terms with the opposite sign, so the fluid's force on the body is
+// gradient (the correction passes leave L = I off the fluid): the same pair terms with the opposite sign, so the fluid's force on the body is
 // sum_a m_a a_a over its particles (bodies/body.hpp).
 #include <algorithm>
 #include <cmath>
@@ -110,8 +110,7 @@ void continuity_and_momentum(const Kernel& kernel, const Viscosity& viscosity, c
         if (fluid_a && in.kind[b] == Kind::fluid)
           density_rate += diffusion.rate(r_ab, r2, grad, rho_a, in.density[b], mass_b / in.density[b]);
       Vec<Dim> grad_corrected = grad;
-      if constexpr (Correction::viscous)
-        if (fluid_a) grad_corrected = in.correction[a] * grad;
+      if constexpr (Correction::viscous) grad_corrected = in.correction[a] * grad;  // L = I off the fluid
       const double rho_b = in.density[b];
       const double p_over_rho2_b = in.pressure[b] / (rho_b * rho_b);
       const Vec<Dim>& grad_pressure = Correction::pressure ? grad_corrected : grad;

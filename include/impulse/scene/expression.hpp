@@ -3,6 +3,7 @@
 // muparser. A formula that does not parse is an InputError naming the position of the problem.
 #include <map>
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -23,7 +24,7 @@ class Expression {
   Expression& operator=(const Expression&) = delete;
 
   // Not thread-safe: the variables live in this object.
-  double evaluate(const std::vector<double>& values) const;
+  double evaluate(std::span<const double> values) const;
   const std::string& text() const { return text_; }
 
  private:

@@ -23,6 +23,14 @@ struct FluidPoints {
 };
 FluidPoints fluid_points(const Settings<2>& settings, const std::vector<Point>& walls);
 
+// Rows k in [first_layer, end_layer) of boundary particles along the segment a-b, on its right
+// (or left) side: row k lies (k + 1/2) dp from the line, with round(|ab| / dp) points spaced to fit.
+void add_layered_segment(const Point& a, const Point& b, bool solid_on_right, int first_layer, int end_layer,
+                         double dp, std::vector<Point>& out);
+
+// The candidates in order, less any closer than `distance` to one kept before it.
+std::vector<Point> keep_apart(const std::vector<Point>& candidates, double distance);
+
 // Dynamic boundary particles of every wall: layer k sits (k + 1/2) dp outside the wall line,
 // so the fluid's first row, dp/2 inside, is dp from the walls' first row.
 std::vector<Point> wall_points(const Settings<2>& settings);
