@@ -38,6 +38,8 @@ add_library(impulse
   src/output/progress.cpp
   src/output/diagnostics_csv.cpp
   src/output/body_csv.cpp
+  src/output/surface_csv.cpp
+  src/diagnostics/fluid_sampler.cpp
   src/run.cpp
   src/diagnostics/conservation.cpp
   src/bodies/shape.cpp

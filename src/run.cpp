@@ -2,21 +2,48 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
 
 #include "impulse/diagnostics/conservation.hpp"
+#include "impulse/diagnostics/fluid_sampler.hpp"
 #include "impulse/errors.hpp"
 #include "impulse/output/body_csv.hpp"
 #include "impulse/output/diagnostics_csv.hpp"
 #include "impulse/output/progress.hpp"
+#include "impulse/output/surface_csv.hpp"
 #include "impulse/output/vtk_writer.hpp"
 
 namespace impulse {
 
 namespace {
+
+// Times at which a measurement is written. Each is due once, at the first step that reaches it;
+// what is written carries that step's time (within one time step of the listed one).
+class Schedule {
+ public:
+  Schedule() = default;
+  explicit Schedule(std::vector<double> times) : times_(std::move(times)) {}
+  static Schedule every(double interval, double end_time) {
+    std::vector<double> times;
+    for (long k = 0; static_cast<double>(k) * interval <= end_time * (1.0 + 1e-12); ++k)
+      times.push_back(static_cast<double>(k) * interval);
+    return Schedule(std::move(times));
+  }
+  bool due(double time) {
+    bool reached = false;
+    for (; next_ < times_.size() && time >= times_[next_] - 1e-9 * std::max(1.0, times_[next_]); ++next_) reached = true;
+    return reached;
+  }
+
+ private:
+  std::vector<double> times_;
+  std::size_t next_ = 0;
+};
 
 // Frames, their collections and diagnostics.csv in one output directory.
 class OutputSeries {
@@ -31,9 +58,35 @@ class OutputSeries {
     std::filesystem::create_directories(directory + "/bodies");
     for (const auto& body : bodies) {
       const std::string base = directory + "/bodies/" + body.name;
-      body_series_.push_back({output::BodyCsv(base + ".csv"), output::PvdCollection(base + ".pvd"),
-                              output::PvdCollection(base + "_outline.pvd")});
+      body_series_.push_back({output::BodyCsv(base + ".csv", settings.still_water_level),
+                              output::PvdCollection(base + ".pvd"), output::PvdCollection(base + "_outline.pvd")});
     }
+  }
+
+  OutputSeries(const std::string& directory, const Settings<2>& scene, const std::vector<bodies::Body>& bodies)
+      : OutputSeries(directory, scene.output, bodies) {
+    if (const auto& surface = scene.output.free_surface) {
+      surface_ = std::make_unique<output::SurfaceCsv>(directory, *surface, scene.particle_spacing);
+      profile_times_ = Schedule(surface->profile_times);
+      if (!surface->gauges.empty()) gauge_times_ = Schedule::every(surface->gauge_interval, scene.end_time);
+    }
+    if (scene.output.vorticity_grid) {
+      grid_times_ = Schedule(scene.output.vorticity_grid->times);
+      grid_ = std::make_unique<output::PvdCollection>(directory + "/vorticity_grid.pvd");
+    }
+  }
+
+  // Measurements at their own times (free surface, vorticity grid); called after every step.
+  void measure(Simulation<2>& sim) {
+    const double t = sim.time();
+    const bool profile = profile_times_.due(t), gauge = gauge_times_.due(t), grid = grid_times_.due(t);
+    if (!profile && !gauge && !grid) return;
+    // Vorticity first: it refreshes the neighbour list, which may reorder the particles.
+    const std::vector<double> omega = grid ? sim.vorticity() : std::vector<double>{};
+    const diagnostics::FluidSampler sampler(sim.particles(), sim.settings().kernel, sim.settings().smoothing_length());
+    if (profile) surface_->write_profile(t, sampler);
+    if (gauge) surface_->write_gauges(t, sampler);
+    if (grid) write_vorticity_grid(t, sampler, omega);
   }
 
   void write(Simulation<2>& sim) {
@@ -73,6 +126,28 @@ class OutputSeries {
     series.outline.add(sim.time(), body.name + name);
   }
 
+  // vorticity_grid_NNNNNN.vti: omega interpolated from the fluid (s^-1; 0 where the fluid fraction
+  // is below 1/2, i.e. outside the fluid) and the fluid fraction itself.
+  void write_vorticity_grid(double time, const diagnostics::FluidSampler& sampler, std::span<const double> omega) {
+    const auto& grid = *settings_.vorticity_grid;
+    const int nodes_x = static_cast<int>(std::floor((grid.max.x() - grid.min.x()) / grid.spacing + 1e-9)) + 1;
+    const int nodes_y = static_cast<int>(std::floor((grid.max.y() - grid.min.y()) / grid.spacing + 1e-9)) + 1;
+    std::vector<double> vorticity(static_cast<std::size_t>(nodes_x) * nodes_y), fraction(vorticity.size());
+#pragma omp parallel for schedule(dynamic, 4)
+    for (int j = 0; j < nodes_y; ++j)
+      for (int i = 0; i < nodes_x; ++i) {
+        const Vec<2> x = grid.min + grid.spacing * Vec<2>(i, j);
+        const std::size_t k = static_cast<std::size_t>(j) * nodes_x + i;
+        fraction[k] = sampler.fluid_fraction(x);
+        vorticity[k] = sampler.interpolate(x, omega, 0.5);
+      }
+    char name[64];
+    std::snprintf(name, sizeof name, "vorticity_grid_%06d.vti", grid_frame_++);
+    const output::GridField fields[] = {{"vorticity", vorticity}, {"fluid_fraction", fraction}};
+    output::write_grid_vti(directory_ + "/" + name, grid.min, grid.spacing, nodes_x, nodes_y, fields);
+    grid_->add(time, name);
+  }
+
   struct BodySeries {
     output::BodyCsv csv;
     output::PvdCollection particles;
@@ -85,6 +160,10 @@ class OutputSeries {
   output::PvdCollection boundary_;
   output::DiagnosticsCsv diagnostics_;
   int frame_ = 0;
+  std::unique_ptr<output::SurfaceCsv> surface_;
+  Schedule profile_times_, gauge_times_, grid_times_;
+  std::unique_ptr<output::PvdCollection> grid_;
+  int grid_frame_ = 0;
 };
 
 std::string prepare_directory(const std::string& directory, const std::string& scene_file) {
@@ -112,7 +191,7 @@ RunSummary run(Simulation<2>& sim, const RunOptions& options, std::ostream& log)
   std::unique_ptr<OutputSeries> series;
   if (options.write_output)
     series = std::make_unique<OutputSeries>(prepare_directory(summary.output_directory, settings.file),
-                                            settings.output, sim.bodies());
+                                            settings, sim.bodies());
   output::Progress progress(log, !options.quiet, isatty(STDERR_FILENO) == 1, settings.end_time);
 
   const auto start = std::chrono::steady_clock::now();
@@ -123,6 +202,7 @@ RunSummary run(Simulation<2>& sim, const RunOptions& options, std::ostream& log)
     last_frame_time = sim.time();
   };
   write_frame();
+  if (series) series->measure(sim);
   double next_output = settings.output.interval;
   try {
     while (sim.time() < settings.end_time && (options.max_steps < 0 || sim.step_count() < options.max_steps)) {
@@ -135,6 +215,7 @@ RunSummary run(Simulation<2>& sim, const RunOptions& options, std::ostream& log)
         write_frame();
         while (next_output <= sim.time()) next_output += settings.output.interval;
       }
+      if (series) sim.timers().time("measurements", [&] { series->measure(sim); });
       progress.update(sim.time(), sim.step_count());
     }
   } catch (const SimulationError&) {

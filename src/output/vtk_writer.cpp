@@ -2,11 +2,13 @@
 
 #include <vtkCellArray.h>
 #include <vtkDoubleArray.h>
+#include <vtkImageData.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkTypeInt64Array.h>
+#include <vtkXMLImageDataWriter.h>
 #include <vtkXMLPolyDataWriter.h>
 
 #include <cstdio>
@@ -20,15 +22,18 @@ namespace impulse::output {
 
 namespace {
 
-void write_polydata(const std::string& path, vtkPolyData* poly) {
-  vtkNew<vtkXMLPolyDataWriter> writer;
+template <class Writer, class Data>
+void write_xml(const std::string& path, Data* data) {
+  vtkNew<Writer> writer;
   writer->SetFileName(path.c_str());
-  writer->SetInputData(poly);
+  writer->SetInputData(data);
   writer->SetDataModeToAppended();
   writer->EncodeAppendedDataOff();
   writer->SetCompressorTypeToZLib();
   if (writer->Write() != 1) throw SimulationError("cannot write " + path);
 }
+
+void write_polydata(const std::string& path, vtkPolyData* poly) { write_xml<vtkXMLPolyDataWriter>(path, poly); }
 
 }  // namespace
 
@@ -79,6 +84,22 @@ void write_outline_vtp(const std::string& path, std::span<const Vec<2>> outline)
   poly->SetPoints(points);
   poly->SetLines(lines);
   write_polydata(path, poly);
+}
+
+void write_grid_vti(const std::string& path, const Vec<2>& origin, double spacing, int nodes_x, int nodes_y,
+                    std::span<const GridField> fields) {
+  vtkNew<vtkImageData> image;
+  image->SetOrigin(origin.x(), origin.y(), 0.0);
+  image->SetSpacing(spacing, spacing, spacing);
+  image->SetDimensions(nodes_x, nodes_y, 1);
+  for (const auto& field : fields) {
+    vtkNew<vtkDoubleArray> array;
+    array->SetName(field.name.c_str());
+    array->SetNumberOfValues(static_cast<vtkIdType>(field.values.size()));
+    for (std::size_t k = 0; k < field.values.size(); ++k) array->SetValue(static_cast<vtkIdType>(k), field.values[k]);
+    image->GetPointData()->AddArray(array);
+  }
+  write_xml<vtkXMLImageDataWriter>(path, image.GetPointer());
 }
 
 void PvdCollection::add(double time, const std::string& file) {

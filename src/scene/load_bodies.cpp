@@ -52,13 +52,6 @@ Shape read_shape(JsonObject& o, const Settings<2>& s) {
   return shape;
 }
 
-std::vector<double> read_column(const json& value, const std::string& path, const std::string& file) {
-  if (!value.is_array()) throw InputError(file, path, "expected an array of numbers, found " + describe(value));
-  std::vector<double> column;
-  for (std::size_t k = 0; k < value.size(); ++k) column.push_back(as_number(value[k], path + "/" + std::to_string(k), file));
-  return column;
-}
-
 // A CSV file with a header naming its columns (t and any of dx, dy, angle), relative to the scene file.
 std::map<std::string, std::vector<double>> read_table_file(const std::string& name, const std::string& path,
                                                            const std::string& scene_file) {
@@ -110,7 +103,7 @@ bodies::TableMotion read_table(JsonObject& m, const std::string& scene_file) {
         m.fail("file", "unknown column \"" + name + "\" (expected t and any of dx, dy, angle)");
   } else {
     for (const std::string name : {"t", "dx", "dy", "angle"})
-      if (m.has(name)) columns[name] = read_column(m.at(name), m.path_of(name), scene_file);
+      if (m.has(name)) columns[name] = scene::read_numbers(m.at(name), m.path_of(name), scene_file);
   }
   const std::string where = m.has("file") ? m.path_of("file") : m.path();
   if (!columns.count("t") || columns["t"].size() < 2)

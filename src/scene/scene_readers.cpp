@@ -32,6 +32,22 @@ std::map<std::string, double> read_constants(JsonObject c) {
   return constants;
 }
 
+std::vector<double> read_numbers(const json& value, const std::string& path, const std::string& file) {
+  if (!value.is_array()) throw InputError(file, path, "expected an array of numbers, found " + describe(value));
+  std::vector<double> numbers;
+  for (std::size_t k = 0; k < value.size(); ++k) numbers.push_back(as_number(value[k], path + "/" + std::to_string(k), file));
+  return numbers;
+}
+
+std::vector<double> read_ascending_times(JsonObject& o, const std::string& key) {
+  std::vector<double> times = read_numbers(o.at(key), o.path_of(key), o.file());
+  for (std::size_t k = 0; k < times.size(); ++k)
+    if (!(times[k] >= 0.0) || (k > 0 && !(times[k] > times[k - 1])))
+      throw InputError(o.file(), o.path_of(key) + "/" + std::to_string(k),
+                       "expected times >= 0 s in ascending order, found " + describe(o.at(key)[k]));
+  return times;
+}
+
 SharedExpression read_formula(const json& value, const std::string& path, const std::string& file,
                               const std::map<std::string, double>& constants, const std::vector<std::string>& variables) {
   if (!value.is_number() && !value.is_string())

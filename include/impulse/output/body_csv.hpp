@@ -1,7 +1,9 @@
 #pragma once
 // bodies/<name>.csv: a body's kinematics and the fluid's load on it, one row per output time;
-// the header names every column with its unit (2D: loads per metre of depth).
+// the header names every column with its unit (2D: loads per metre of depth). With a still-water
+// level, a last column gives the penetration: that level minus the body's lowest point.
 #include <fstream>
+#include <optional>
 #include <string>
 
 #include "impulse/bodies/body.hpp"
@@ -10,12 +12,13 @@ namespace impulse::output {
 
 class BodyCsv {
  public:
-  explicit BodyCsv(const std::string& path);
+  BodyCsv(const std::string& path, std::optional<double> still_water_level);
   void write(double time, const bodies::Body& body);
 
  private:
   std::ofstream out_;
   std::string path_;
+  std::optional<double> still_water_level_;
 };
 
 }  // namespace impulse::output

@@ -27,6 +27,15 @@ void write_particles_vtp(const std::string& path, const ParticleSet<2>& particle
 // A closed outline (a body's surface) as one polyline cell.
 void write_outline_vtp(const std::string& path, std::span<const Vec<2>> outline);
 
+// Fields on a regular grid of nodes x = origin + (i, j) spacing, i < nodes_x, j < nodes_y, as VTK
+// image data (.vti, point data, node (i, j) at index i + nodes_x j), one layer in z.
+struct GridField {
+  std::string name;
+  std::span<const double> values;
+};
+void write_grid_vti(const std::string& path, const Vec<2>& origin, double spacing, int nodes_x, int nodes_y,
+                    std::span<const GridField> fields);
+
 // A .pvd time collection, rewritten after every added frame so an interrupted run stays readable.
 class PvdCollection {
  public:

@@ -15,6 +15,11 @@ Box<2> read_box(JsonObject& parent, const std::string& key);
 // {"name": number, ...}: constants a formula may use.
 std::map<std::string, double> read_constants(JsonObject c);
 
+// [number, ...]
+std::vector<double> read_numbers(const json& value, const std::string& path, const std::string& file);
+// [t0, t1, ...] with 0 <= t0 < t1 < ...
+std::vector<double> read_ascending_times(JsonObject& o, const std::string& key);
+
 // A number or a formula string of `variables` (checked now: a bad formula fails at load).
 SharedExpression read_formula(const json& value, const std::string& path, const std::string& file,
                               const std::map<std::string, double>& constants,

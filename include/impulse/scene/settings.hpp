@@ -53,12 +53,31 @@ struct WallSpec {
   int layers = 3;
 };
 
+// Free-surface measurements (diagnostics/fluid_sampler.hpp states the method).
+struct FreeSurfaceOutput {
+  std::vector<double> profile_times;      // s, ascending: surface_profiles.csv
+  double profile_from = 0.0, profile_to = 0.0;  // x range of a profile, m
+  double profile_spacing = 0.0;           // m between profile points
+  std::vector<double> gauges;             // x of fixed gauges, m: surface_gauges.csv
+  double gauge_interval = 0.0;            // s between gauge rows
+};
+
+// Vorticity interpolated onto a regular grid (.vti) at listed times.
+struct VorticityGridOutput {
+  std::vector<double> times;              // s, ascending
+  Vec<2> min = Vec<2>::Zero(), max = Vec<2>::Zero();  // m
+  double spacing = 0.0;                   // m between grid nodes
+};
+
 struct OutputSettings {
   std::string directory;
   double interval = 0.0;  // s of simulated time between frames
   bool velocity = true, pressure = true, density = true, id = true;
   bool vorticity = false;  // computed only when asked for
   bool write_boundaries = true;
+  std::optional<FreeSurfaceOutput> free_surface;
+  std::optional<VorticityGridOutput> vorticity_grid;
+  std::optional<double> still_water_level;  // m: body CSVs add penetration = level - lowest point
 };
 
 template <int Dim>

@@ -1,0 +1,28 @@
+#pragma once
+// Free-surface measurements as CSV, in the output directory (method: diagnostics/fluid_sampler.hpp):
+//   surface_profiles.csv  time_s, x_m, surface_y_m (fluid fraction 1/2), highest_particle_y_m
+//                         one row per point of each profile, at the scene's profile times
+//   surface_gauges.csv    time_s, then for each gauge x: gauge_<x>_y_m and gauge_<x>_highest_y_m
+// y is the height above y = 0 (the tank floor in the shipped scenes); NaN where a column holds no fluid.
+#include <fstream>
+#include <string>
+
+#include "impulse/diagnostics/fluid_sampler.hpp"
+#include "impulse/scene/settings.hpp"
+
+namespace impulse::output {
+
+class SurfaceCsv {
+ public:
+  SurfaceCsv(const std::string& directory, const FreeSurfaceOutput& settings, double particle_spacing);
+  void write_profile(double time, const diagnostics::FluidSampler& sampler);
+  void write_gauges(double time, const diagnostics::FluidSampler& sampler);
+
+ private:
+  FreeSurfaceOutput settings_;
+  double particle_spacing_;
+  std::string profiles_path_, gauges_path_;
+  std::ofstream profiles_, gauges_;
+};
+
+}  // namespace impulse::output
