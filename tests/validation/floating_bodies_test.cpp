@@ -7,25 +7,13 @@
 #include <cmath>
 #include <cstdio>
 
+#include "fluid_inside.hpp"
 #include "impulse/scene/load_scene.hpp"
 #include "impulse/simulation.hpp"
 
 using namespace impulse;
 
 namespace {
-
-// Fluid particles inside a body's outline now.
-std::size_t fluid_inside(const Simulation<2>& sim, const bodies::Body& body, const bodies::Shape& shape) {
-  std::size_t inside = 0;
-  const auto& p = sim.particles();
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    if (p.kind[i] != Kind::fluid) continue;
-    // Back to the body frame, then test against the shape as given at t = 0.
-    const Vec<2> local = bodies::rotation(-body.state.angle) * (p.position[i] - body.state.centre) + body.initial.centre;
-    inside += bodies::contains(shape, local);
-  }
-  return inside;
-}
 
 // The free surface: mean over columns of width dp in [x0, x1] of the highest fluid particle + dp/2.
 double water_level(const Simulation<2>& sim, double x0, double x1) {
@@ -68,9 +56,9 @@ TEST(FloatingBodies, BoxesSettleToTheArchimedesDraft) {
                 "angle %.2e rad, %zu fluid particles inside\n",
                 sim.bodies()[b].name.c_str(), density[b], settings.particle_spacing, draft, expected,
                 100.0 * (draft / expected - 1.0), sim.bodies()[b].state.angle,
-                fluid_inside(sim, sim.bodies()[b], settings.bodies[b].shape));
+                validation::fluid_inside(sim, sim.bodies()[b], settings.bodies[b].shape));
     EXPECT_NEAR(draft / expected, 1.0, 0.05) << sim.bodies()[b].name;
-    EXPECT_EQ(fluid_inside(sim, sim.bodies()[b], settings.bodies[b].shape), 0u);
+    EXPECT_EQ(validation::fluid_inside(sim, sim.bodies()[b], settings.bodies[b].shape), 0u);
   }
   EXPECT_EQ(sim.removed_particles(), 0);
 }
@@ -102,10 +90,10 @@ TEST(FloatingBodies, DenseCylinderSinksAndRestsOnTheBottom) {
   std::printf("dense cylinder, dp = %.3f m: centre at y = %.5f m (radius %.3f m), speed %.2e m/s, lowest body "
               "particle ever at y = %.5f m, %zu fluid particles inside\n",
               dp, cylinder.state.centre.y(), radius, cylinder.state.velocity.norm(), lowest_body_particle,
-              fluid_inside(sim, cylinder, settings.bodies[0].shape));
+              validation::fluid_inside(sim, cylinder, settings.bodies[0].shape));
   // Resting on the floor (y = 0), one spacing above it (Bullet's contact surfaces lie dp/2 out).
   EXPECT_NEAR(cylinder.state.centre.y(), radius + dp, 0.1 * dp);
   EXPECT_LT(cylinder.state.velocity.norm(), 0.01);
   EXPECT_GT(lowest_body_particle, 0.4 * dp);  // its first ring, dp/2 inside, never went through the floor
-  EXPECT_EQ(fluid_inside(sim, cylinder, settings.bodies[0].shape), 0u);
+  EXPECT_EQ(validation::fluid_inside(sim, cylinder, settings.bodies[0].shape), 0u);
 }
