@@ -104,7 +104,8 @@ class OutputSeries {
     diagnostics_.write({sim.time(), sim.last_time_step(), sim.step_count(), sim.particles().size(),
                         sim.removed_particles(), sim.correction_fallbacks(),
                         diagnostics::measure_fluid(sim.particles(), sim.settings().gravity,
-                                                   sim.settings().reference_density)});
+                                                   sim.settings().reference_density),
+                        sim.fluid_inside_bodies()});
     ++frame_;
   }
 

@@ -179,6 +179,14 @@ template <int Dim>
 Simulation<Dim>::~Simulation() = default;
 
 template <int Dim>
+std::size_t Simulation<Dim>::fluid_inside_bodies() const {
+  std::size_t inside = 0;
+  for (std::size_t b = 0; b < bodies_.size(); ++b)
+    inside += bodies::fluid_inside(bodies_[b], settings_.bodies[b].shape, particles_.position, particles_.kind);
+  return inside;
+}
+
+template <int Dim>
 double Simulation<Dim>::initial_time_step_estimate() const {
   const double h = settings_.smoothing_length();
   double dt = h / settings_.sound_speed;

@@ -11,7 +11,7 @@ DiagnosticsCsv::DiagnosticsCsv(const std::string& path) : out_(path), path_(path
   out_ << "time_s,dt_s,step,particles,removed_particles,fluid_particles,kinetic_energy_J_per_m,"
           "potential_energy_J_per_m,momentum_x_kg_m_per_s_per_m,momentum_y_kg_m_per_s_per_m,"
           "angular_momentum_z_kg_m2_per_s_per_m,angular_momentum_about_centre_of_mass_kg_m2_per_s_per_m,"
-          "max_speed_m_per_s,max_density_deviation,correction_fallbacks\n";
+          "max_speed_m_per_s,max_density_deviation,correction_fallbacks,fluid_particles_inside_bodies\n";
 }
 
 void DiagnosticsCsv::write(const DiagnosticsRow& r) {
@@ -19,7 +19,8 @@ void DiagnosticsCsv::write(const DiagnosticsRow& r) {
        << r.removed << ',' << r.fluid.fluid_particles << ',' << r.fluid.kinetic_energy << ','
        << r.fluid.potential_energy << ',' << r.fluid.momentum.x() << ',' << r.fluid.momentum.y() << ','
        << r.fluid.angular_momentum << ',' << r.fluid.angular_momentum_about_centre << ',' << r.fluid.max_speed << ','
-       << r.fluid.max_density_deviation << ',' << r.correction_fallbacks << '\n';
+       << r.fluid.max_density_deviation << ',' << r.correction_fallbacks << ','
+       << r.fluid_inside_bodies << '\n';
   out_.flush();
   if (!out_) throw SimulationError("cannot write " + path_);
 }

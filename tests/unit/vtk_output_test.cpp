@@ -7,6 +7,8 @@
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
+#include <vtkImageData.h>
+#include <vtkXMLImageDataReader.h>
 #include <vtkXMLPolyDataReader.h>
 
 #include <filesystem>
@@ -88,4 +90,34 @@ TEST(VtkOutput, BodyParticlesAndOutlineReadBackWithVtk) {
   poly->GetLines()->GetNextCell(ids);
   ASSERT_EQ(ids->GetNumberOfIds(), 5);
   EXPECT_EQ(ids->GetId(0), ids->GetId(4));  // closed
+}
+
+TEST(VtkOutput, GridReadsBackWithVtk) {
+  const std::string path = testing::TempDir() + "impulse_grid.vti";
+  const int nx = 4, ny = 3;
+  std::vector<double> omega(nx * ny), fraction(nx * ny, 1.0);
+  for (int k = 0; k < nx * ny; ++k) omega[k] = 0.5 * k;
+  const impulse::output::GridField fields[] = {{"vorticity", omega}, {"fluid_fraction", fraction}};
+  impulse::output::write_grid_vti(path, impulse::Vec<2>(0.1, -0.2), 0.05, nx, ny, fields);
+  vtkNew<vtkXMLImageDataReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  vtkImageData* image = reader->GetOutput();
+  int dims[3];
+  image->GetDimensions(dims);
+  EXPECT_EQ(dims[0], nx);
+  EXPECT_EQ(dims[1], ny);
+  EXPECT_EQ(dims[2], 1);
+  double origin[3], spacing[3];
+  image->GetOrigin(origin);
+  image->GetSpacing(spacing);
+  EXPECT_DOUBLE_EQ(origin[0], 0.1);
+  EXPECT_DOUBLE_EQ(origin[1], -0.2);
+  EXPECT_DOUBLE_EQ(spacing[0], 0.05);
+  vtkDataArray* read = image->GetPointData()->GetArray("vorticity");
+  ASSERT_NE(read, nullptr);
+  ASSERT_EQ(read->GetNumberOfTuples(), nx * ny);
+  // Node (i, j) at index i + nx j: node (2, 1) holds value 0.5 * 6.
+  EXPECT_DOUBLE_EQ(read->GetTuple1(2 + nx * 1), 3.0);
+  ASSERT_NE(image->GetPointData()->GetArray("fluid_fraction"), nullptr);
 }

@@ -7,7 +7,6 @@
 #include <cmath>
 #include <cstdio>
 
-#include "fluid_inside.hpp"
 #include "impulse/scene/load_scene.hpp"
 #include "impulse/simulation.hpp"
 
@@ -56,9 +55,9 @@ TEST(FloatingBodies, BoxesSettleToTheArchimedesDraft) {
                 "angle %.2e rad, %zu fluid particles inside\n",
                 sim.bodies()[b].name.c_str(), density[b], settings.particle_spacing, draft, expected,
                 100.0 * (draft / expected - 1.0), sim.bodies()[b].state.angle,
-                validation::fluid_inside(sim, sim.bodies()[b], settings.bodies[b].shape));
+                bodies::fluid_inside(sim.bodies()[b], settings.bodies[b].shape, sim.particles().position, sim.particles().kind));
     EXPECT_NEAR(draft / expected, 1.0, 0.05) << sim.bodies()[b].name;
-    EXPECT_EQ(validation::fluid_inside(sim, sim.bodies()[b], settings.bodies[b].shape), 0u);
+    EXPECT_EQ(bodies::fluid_inside(sim.bodies()[b], settings.bodies[b].shape, sim.particles().position, sim.particles().kind), 0u);
   }
   EXPECT_EQ(sim.removed_particles(), 0);
 }
@@ -90,10 +89,10 @@ TEST(FloatingBodies, DenseCylinderSinksAndRestsOnTheBottom) {
   std::printf("dense cylinder, dp = %.3f m: centre at y = %.5f m (radius %.3f m), speed %.2e m/s, lowest body "
               "particle ever at y = %.5f m, %zu fluid particles inside\n",
               dp, cylinder.state.centre.y(), radius, cylinder.state.velocity.norm(), lowest_body_particle,
-              validation::fluid_inside(sim, cylinder, settings.bodies[0].shape));
+              bodies::fluid_inside(cylinder, settings.bodies[0].shape, sim.particles().position, sim.particles().kind));
   // Resting on the floor (y = 0), one spacing above it (Bullet's contact surfaces lie dp/2 out).
   EXPECT_NEAR(cylinder.state.centre.y(), radius + dp, 0.1 * dp);
   EXPECT_LT(cylinder.state.velocity.norm(), 0.01);
   EXPECT_GT(lowest_body_particle, 0.4 * dp);  // its first ring, dp/2 inside, never went through the floor
-  EXPECT_EQ(validation::fluid_inside(sim, cylinder, settings.bodies[0].shape), 0u);
+  EXPECT_EQ(bodies::fluid_inside(cylinder, settings.bodies[0].shape, sim.particles().position, sim.particles().kind), 0u);
 }

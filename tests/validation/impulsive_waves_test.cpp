@@ -13,7 +13,6 @@
 #include <cmath>
 #include <cstdio>
 
-#include "fluid_inside.hpp"
 #include "impulse/diagnostics/fluid_sampler.hpp"
 #include "impulse/scene/load_scene.hpp"
 #include "impulse/simulation.hpp"
@@ -65,7 +64,7 @@ TEST(CylinderEntry, CoupledPenetrationFollowsTheExperiment) {
       impact = t0 + (time.back() - t0) * (0.0 - p0) / (penetration.back() - p0);
     }
     if (sim.step_count() % 20 == 0)
-      most_inside = std::max(most_inside, validation::fluid_inside(sim, cylinder, settings.bodies[0].shape));
+      most_inside = std::max(most_inside, sim.fluid_inside_bodies());
   }
   ASSERT_GT(impact, 0.0);
   double worst = 0.0;
@@ -122,6 +121,7 @@ TEST(ScottRussell, PrescribedWaveTravelsAtTheSolitaryCelerity) {
   std::printf("crest celerity %.4f m/s; sqrt(g (D + a)) with a = %.4f m: %.4f m/s (%+.1f %%)\n", celerity, amplitude,
               theory, 100.0 * (celerity / theory - 1.0));
   EXPECT_GT(amplitude, 0.1 * depth);  // a wave of finite amplitude formed
+  EXPECT_EQ(sim.fluid_inside_bodies(), 0u);
   EXPECT_NEAR(celerity / theory, 1.0, 0.10);
 }
 
@@ -149,6 +149,7 @@ TEST(SlidingWedge, PrescribedSurfaceExtremesAtOneSecond) {
               "x = %.2f m (reference %.3f)\n",
               sim.time(), settings.particle_spacing, highest, x_highest, highest_reference, lowest, x_lowest,
               lowest_reference);
+  EXPECT_EQ(sim.fluid_inside_bodies(), 0u);
   EXPECT_NEAR(highest, highest_reference, 0.03);  // measured: 1.0705 m (-0.0045 m)
   // The target is 0.03 m; the trough is 0.032 m shallower than the paper's 0.764 m (measured 0.7961 m,
   // uncorrected 0.7976 m), so the bound is 0.04 m. The source does not say whether 0.764 m is measured
