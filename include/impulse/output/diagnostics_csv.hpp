@@ -15,8 +15,8 @@ struct DiagnosticsRow {
   std::size_t particles = 0;
   std::int64_t removed = 0;
   std::int64_t correction_fallbacks = 0;
-  std::size_t fluid_inside_bodies = 0;  // a leak check: 0 in a sound run
   diagnostics::Conservation<2> fluid;
+  std::size_t fluid_inside_bodies = 0;  // a leak check: 0 in a sound run
 };
 
 class DiagnosticsCsv {
