@@ -30,6 +30,7 @@ endif()
 add_library(impulse
   src/errors.cpp
   src/simulation.cpp
+  src/checkpoint.cpp
   src/scene/json_reader.cpp
   src/scene/load_scene.cpp
   src/scene/geometry.cpp

@@ -296,7 +296,11 @@ void Simulation<Dim>::refresh_neighbours() {
   const double dt = 1.5 * last_dt_;
   // Shifting moves a particle by at most A h U_max dt |grad C|, with h |grad C| below 2.
   const double coming = dt * std::sqrt(speed2) * (1.0 + 2.0 * settings_.particle_shifting) + 0.5 * dt * dt * std::sqrt(accel2);
-  if (!neighbours_.needs_rebuild(particles_.position, coming)) return;
+  if (neighbours_.needs_rebuild(particles_.position, coming)) rebuild_neighbours();
+}
+
+template <int Dim>
+void Simulation<Dim>::rebuild_neighbours() {
   const auto order = neighbours_.cell_order(particles_.position);
   permute(order);
   neighbours_.build(particles_.position);

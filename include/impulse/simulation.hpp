@@ -2,6 +2,9 @@
 // A WCSPH simulation: particles, their neighbour list, the scene's chosen methods, and one
 // step() that reads like the algorithm (see src/simulation.cpp).
 #include <cstdint>
+#include <istream>
+#include <ostream>
+#include <string>
 #include <memory>
 #include <variant>
 #include <vector>
@@ -55,6 +58,14 @@ class Simulation {
   // Vorticity of every particle now (zero for walls), s^-1; computed on demand, for output.
   std::vector<double> vorticity();
 
+  // Checkpoints (src/checkpoint.cpp): the complete state in binary. Saving first rebuilds the
+  // neighbour list (as loading does), so a run that writes checkpoints and a run restarted from
+  // one take the same steps, bit for bit on one thread. Bullet's contact cache is not kept: a
+  // restart while bodies touch may differ in the last bits. Loading checks that the checkpoint
+  // belongs to this scene and throws InputError naming `source` if not.
+  void save_checkpoint(std::ostream& out);
+  void load_checkpoint(std::istream& in, const std::string& source);
+
  private:
   using Integrator = std::variant<integrators::PredictorCorrector, integrators::Verlet<Dim>>;
   using Correction = std::variant<fluid::NoCorrection, fluid::CorrectViscous, fluid::CorrectAll>;
@@ -81,6 +92,7 @@ class Simulation {
   enum class BodyStage { predictor, final };
   void move_bodies(double dt, BodyStage stage);
   void restore_bodies();
+  void rebuild_neighbours();  // sort by cell and rebuild now
 
   Settings<Dim> settings_;
   fluid::TaitEquationOfState eos_;

@@ -135,6 +135,34 @@ BodyState BulletWorld::state(int body) const {
                    b.getAngularVelocity().z()};
 }
 
+std::vector<double> BulletWorld::raw_state(int body) const {
+  const btRigidBody& b = *impl_->bodies[static_cast<std::size_t>(body)];
+  const btTransform& t = b.getWorldTransform();
+  std::vector<double> raw;
+  for (int k = 0; k < 3; ++k) raw.push_back(t.getOrigin()[k]);
+  for (int row = 0; row < 3; ++row)
+    for (int k = 0; k < 3; ++k) raw.push_back(t.getBasis()[row][k]);
+  for (int k = 0; k < 3; ++k) raw.push_back(b.getLinearVelocity()[k]);
+  for (int k = 0; k < 3; ++k) raw.push_back(b.getAngularVelocity()[k]);
+  raw.push_back(impl_->angle[static_cast<std::size_t>(body)]);
+  return raw;
+}
+
+void BulletWorld::set_raw_state(int body, std::span<const double> raw) {
+  btRigidBody& b = *impl_->bodies[static_cast<std::size_t>(body)];
+  btMatrix3x3 basis(raw[3], raw[4], raw[5], raw[6], raw[7], raw[8], raw[9], raw[10], raw[11]);
+  const btTransform t(basis, btVector3(raw[0], raw[1], raw[2]));
+  b.setWorldTransform(t);
+  b.setInterpolationWorldTransform(t);
+  b.getMotionState()->setWorldTransform(t);
+  b.setLinearVelocity(btVector3(raw[12], raw[13], raw[14]));
+  b.setAngularVelocity(btVector3(raw[15], raw[16], raw[17]));
+  b.setInterpolationLinearVelocity(b.getLinearVelocity());
+  b.setInterpolationAngularVelocity(b.getAngularVelocity());
+  b.clearForces();
+  impl_->angle[static_cast<std::size_t>(body)] = raw[18];
+}
+
 void BulletWorld::set_state(int body, const BodyState& s) {
   btRigidBody& b = *impl_->bodies[static_cast<std::size_t>(body)];
   const btTransform t = pose(s);

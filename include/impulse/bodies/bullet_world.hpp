@@ -3,6 +3,7 @@
 // rest of the code sees plain body states. 2D: bodies and walls are prisms 1 m deep along z,
 // moving in the x-y plane only (linear factor (1,1,0), angular factor (0,0,1)).
 #include <memory>
+#include <span>
 #include <vector>
 
 #include "impulse/bodies/body_state.hpp"
@@ -39,6 +40,11 @@ class BulletWorld {
   BodyState state(int body) const;
   // Puts a body back to a state (a rolled-back step), clearing its pending loads.
   void set_state(int body, const BodyState& state);
+  // Bullet's own state of a body, every bit (pose matrix, velocities, unwrapped angle), for
+  // checkpoints: set_raw_state(raw_state()) continues exactly as before.
+  static constexpr std::size_t raw_state_size = 19;
+  std::vector<double> raw_state(int body) const;
+  void set_raw_state(int body, std::span<const double> raw);
 
  private:
   struct Impl;

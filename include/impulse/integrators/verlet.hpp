@@ -42,6 +42,19 @@ class Verlet {
     ++steps_;
   }
 
+  // What a checkpoint keeps: the step count and phi^{n-1}.
+  struct State {
+    std::int64_t steps = 0;
+    std::vector<Vec<Dim>> previous_velocity;
+    std::vector<double> previous_density;
+  };
+  State state() const { return {steps_, previous_velocity_, previous_density_}; }
+  void restore(State s) {
+    steps_ = s.steps;
+    previous_velocity_ = std::move(s.previous_velocity);
+    previous_density_ = std::move(s.previous_density);
+  }
+
   // Keeps phi^{n-1} with its particles when they are reordered or removed.
   void permute(std::span<const std::uint32_t> order) {
     if (previous_velocity_.empty()) return;

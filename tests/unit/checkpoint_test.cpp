@@ -1,0 +1,104 @@
+// A run restarted from a checkpoint continues bit for bit (one thread): predictor-corrector with a
+// coupled body in Bullet, Verlet with a prescribed one. Bad checkpoints are refused with a message.
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <cstring>
+#include <sstream>
+
+#include "impulse/errors.hpp"
+#include "impulse/scene/load_scene.hpp"
+#include "impulse/simulation.hpp"
+
+using namespace impulse;
+
+namespace {
+
+Settings<2> restart_scene(const std::string& integrator, const std::string& motion) {
+  return parse_scene(nlohmann::json::parse(R"({
+    "name": "restart",
+    "domain": { "min": [0, 0], "max": [0.6, 0.4] },
+    "particle_spacing": 0.01,
+    "kernel": "wendland_c2", "smoothing_length_ratio": 1.4142,
+    "fluid_properties": { "sound_speed": 15 },
+    "gravity": [0, -9.81],
+    "viscosity": { "model": "laminar_sps", "correction": "bonet_lok" },
+    "density_filter": { "type": "shepard", "every": 7 },
+    "time": { "integrator": ")" + integrator + R"(", "end": 1 },
+    "fluid": [ { "box": { "min": [0, 0], "max": [0.3, 0.2] } } ],
+    "walls": [ { "tank": { "min": [0, 0], "max": [0.6, 0.4] } } ],
+    "bodies": [ { "name": "box", "box": { "min": [0.4, 0.25], "max": [0.5, 0.3] }, "motion": )" + motion + R"( } ],
+    "output": { "directory": "unused", "interval": 1 }
+  })"), "restart.json");
+}
+
+template <class T>
+bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
+}
+
+void expect_restart_is_exact(const Settings<2>& settings, int before, int after) {
+  omp_set_num_threads(1);
+  Simulation<2> original(settings);
+  for (int k = 0; k < before; ++k) original.step();
+  std::stringstream checkpoint;
+  original.save_checkpoint(checkpoint);
+  for (int k = 0; k < after; ++k) original.step();
+
+  Simulation<2> restarted(settings);
+  restarted.load_checkpoint(checkpoint, "test checkpoint");
+  for (int k = 0; k < after; ++k) restarted.step();
+
+  const auto& a = original.particles();
+  const auto& b = restarted.particles();
+  EXPECT_EQ(original.time(), restarted.time());
+  EXPECT_EQ(original.step_count(), restarted.step_count());
+  EXPECT_TRUE(same_bits(a.id, b.id));
+  EXPECT_TRUE(same_bits(a.position, b.position));
+  EXPECT_TRUE(same_bits(a.velocity, b.velocity));
+  EXPECT_TRUE(same_bits(a.density, b.density));
+  const auto& body_a = original.bodies()[0].state;
+  const auto& body_b = restarted.bodies()[0].state;
+  EXPECT_EQ(body_a.centre.x(), body_b.centre.x());
+  EXPECT_EQ(body_a.centre.y(), body_b.centre.y());
+  EXPECT_EQ(body_a.angle, body_b.angle);
+  EXPECT_EQ(body_a.velocity.y(), body_b.velocity.y());
+  EXPECT_GT(original.time(), 0.0);
+  omp_set_num_threads(omp_get_num_procs());
+}
+
+}  // namespace
+
+TEST(Checkpoint, PredictorCorrectorWithACoupledBodyContinuesBitForBit) {
+  // The box falls freely, spinning (it meets the water after the steps run here); Bullet's state is
+  // restored raw (pose matrix, velocities).
+  expect_restart_is_exact(restart_scene("predictor_corrector", R"({ "type": "coupled", "density": 800, "angular_velocity": 3 })"), 23, 40);
+}
+
+TEST(Checkpoint, VerletWithAPrescribedBodyContinuesBitForBit) {
+  expect_restart_is_exact(restart_scene("verlet", R"({ "type": "velocity", "velocity": ["0.1*t", -0.5] })"), 45, 40);
+}
+
+TEST(Checkpoint, AnotherScenesCheckpointIsRefused) {
+  Simulation<2> a(restart_scene("predictor_corrector", R"({ "type": "fixed" })"));
+  a.step();
+  std::stringstream checkpoint;
+  a.save_checkpoint(checkpoint);
+  Simulation<2> b(restart_scene("verlet", R"({ "type": "fixed" })"));
+  try {
+    b.load_checkpoint(checkpoint, "a.checkpoint");
+    FAIL() << "loaded a predictor-corrector checkpoint into a Verlet run";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "a.checkpoint: not a checkpoint of this scene: another integrator");
+  }
+  std::stringstream truncated(checkpoint.str().substr(0, 100));
+  Simulation<2> c(restart_scene("predictor_corrector", R"({ "type": "fixed" })"));
+  EXPECT_THROW(c.load_checkpoint(truncated, "a.checkpoint"), InputError);
+  std::stringstream garbage("not a checkpoint at all, just text");
+  try {
+    c.load_checkpoint(garbage, "notes.txt");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "notes.txt: not a checkpoint of this scene: it does not start with IMPULSE-CHECKPOINT");
+  }
+}
