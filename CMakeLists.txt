@@ -39,6 +39,7 @@ add_library(impulse
   src/output/progress.cpp
   src/output/diagnostics_csv.cpp
   src/output/body_csv.cpp
+  src/output/csv_file.cpp
   src/output/surface_csv.cpp
   src/diagnostics/fluid_sampler.cpp
   src/run.cpp

@@ -7,7 +7,9 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <memory>
+#include <optional>
 
 #include "impulse/diagnostics/conservation.hpp"
 #include "impulse/diagnostics/fluid_sampler.hpp"
@@ -45,34 +47,39 @@ class Schedule {
   std::size_t next_ = 0;
 };
 
-// Frames, their collections and diagnostics.csv in one output directory.
+// Frames, their collections, diagnostics.csv and the measurements in one output directory.
+// Resumed at a checkpoint's time, every file keeps what it held up to that time.
 class OutputSeries {
  public:
-  OutputSeries(const std::string& directory, const OutputSettings& settings, const std::vector<bodies::Body>& bodies)
+  OutputSeries(const std::string& directory, const Settings<2>& scene, const std::vector<bodies::Body>& bodies,
+               std::optional<double> resume_at)
       : directory_(directory),
-        settings_(settings),
-        fluid_(directory + "/fluid.pvd"),
-        boundary_(directory + "/boundary.pvd"),
-        diagnostics_(directory + "/diagnostics.csv") {
-    if (bodies.empty()) return;
-    std::filesystem::create_directories(directory + "/bodies");
+        settings_(scene.output),
+        fluid_(directory + "/fluid.pvd", resume_at),
+        boundary_(directory + "/boundary.pvd", resume_at),
+        diagnostics_(directory + "/diagnostics.csv", resume_at),
+        frame_(static_cast<int>(fluid_.size())) {
+    if (!bodies.empty()) std::filesystem::create_directories(directory + "/bodies");
     for (const auto& body : bodies) {
       const std::string base = directory + "/bodies/" + body.name;
-      body_series_.push_back({output::BodyCsv(base + ".csv", settings.still_water_level),
-                              output::PvdCollection(base + ".pvd"), output::PvdCollection(base + "_outline.pvd")});
+      body_series_.push_back({output::BodyCsv(base + ".csv", settings_.still_water_level, resume_at),
+                              output::PvdCollection(base + ".pvd", resume_at),
+                              output::PvdCollection(base + "_outline.pvd", resume_at)});
     }
-  }
-
-  OutputSeries(const std::string& directory, const Settings<2>& scene, const std::vector<bodies::Body>& bodies)
-      : OutputSeries(directory, scene.output, bodies) {
-    if (const auto& surface = scene.output.free_surface) {
-      surface_ = std::make_unique<output::SurfaceCsv>(directory, *surface, scene.particle_spacing);
+    if (const auto& surface = settings_.free_surface) {
+      surface_ = std::make_unique<output::SurfaceCsv>(directory, *surface, scene.particle_spacing, resume_at);
       profile_times_ = Schedule(surface->profile_times);
       if (!surface->gauges.empty()) gauge_times_ = Schedule::every(surface->gauge_interval, scene.end_time);
     }
-    if (scene.output.vorticity_grid) {
-      grid_times_ = Schedule(scene.output.vorticity_grid->times);
-      grid_ = std::make_unique<output::PvdCollection>(directory + "/vorticity_grid.pvd");
+    if (settings_.vorticity_grid) {
+      grid_times_ = Schedule(settings_.vorticity_grid->times);
+      grid_ = std::make_unique<output::PvdCollection>(directory + "/vorticity_grid.pvd", resume_at);
+      grid_frame_ = static_cast<int>(grid_->size());
+    }
+    if (resume_at) {  // what was due up to then was written before the checkpoint
+      profile_times_.due(*resume_at);
+      gauge_times_.due(*resume_at);
+      grid_times_.due(*resume_at);
     }
   }
 
@@ -160,7 +167,7 @@ class OutputSeries {
   output::PvdCollection fluid_;
   output::PvdCollection boundary_;
   output::DiagnosticsCsv diagnostics_;
-  int frame_ = 0;
+  int frame_;
   std::unique_ptr<output::SurfaceCsv> surface_;
   Schedule profile_times_, gauge_times_, grid_times_;
   std::unique_ptr<output::PvdCollection> grid_;
@@ -183,28 +190,65 @@ std::string prepare_directory(const std::string& directory, const std::string& s
   return directory;
 }
 
+// Written to a temporary file, then renamed: a checkpoint on disk is always complete.
+void write_checkpoint_file(Simulation<2>& sim, const std::string& path) {
+  const std::string temporary = path + ".tmp";
+  {
+    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+    sim.save_checkpoint(out);
+    out.flush();
+    if (!out) throw SimulationError("cannot write the checkpoint " + temporary);
+  }
+  std::filesystem::rename(temporary, path);
+}
+
+void read_checkpoint_file(Simulation<2>& sim, const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, "", "cannot open the checkpoint file");
+  sim.load_checkpoint(in, path);
+}
+
+// The next time on an output grid of `interval` after `time`, by the same repeated addition a
+// run uses as it goes, so a restarted run keeps the grid to the last bit.
+double next_on_grid(double interval, double time) {
+  double next = interval;
+  while (next <= time) next += interval;
+  return next;
+}
+
 }  // namespace
 
 RunSummary run(Simulation<2>& sim, const RunOptions& options, std::ostream& log) {
   const auto& settings = sim.settings();
   RunSummary summary;
   summary.output_directory = options.output_directory.empty() ? settings.output.directory : options.output_directory;
+  const bool restarted = !options.restart_from.empty();
+  if (restarted) read_checkpoint_file(sim, options.restart_from);
   std::unique_ptr<OutputSeries> series;
   if (options.write_output)
-    series = std::make_unique<OutputSeries>(prepare_directory(summary.output_directory, settings.file),
-                                            settings, sim.bodies());
+    series = std::make_unique<OutputSeries>(prepare_directory(summary.output_directory, settings.file), settings,
+                                            sim.bodies(), restarted ? std::optional(sim.time()) : std::nullopt);
+  const std::string checkpoint = summary.output_directory + "/checkpoint.bin";
+  auto save_checkpoint = [&] {
+    if (!series) return;
+    sim.timers().time("checkpoints", [&] { write_checkpoint_file(sim, checkpoint); });
+    summary.checkpoint_file = checkpoint;
+  };
   output::Progress progress(log, !options.quiet, isatty(STDERR_FILENO) == 1, settings.end_time);
 
   const auto start = std::chrono::steady_clock::now();
   double particle_steps = 0.0, particle_evaluations = 0.0;
-  double last_frame_time = -1.0;
+  double last_frame_time = restarted ? sim.time() : -1.0;  // a restart's first frame was written before
   auto write_frame = [&] {
     if (series) sim.timers().time("output", [&] { series->write(sim); });
     last_frame_time = sim.time();
   };
-  write_frame();
-  if (series) series->measure(sim);
-  double next_output = settings.output.interval;
+  if (!restarted) {
+    write_frame();
+    if (series) series->measure(sim);
+  }
+  double next_output = next_on_grid(settings.output.interval, sim.time());
+  double next_checkpoint = options.checkpoint_every > 0.0 ? next_on_grid(options.checkpoint_every, sim.time()) : 0.0;
   try {
     while (sim.time() < settings.end_time && (options.max_steps < 0 || sim.step_count() < options.max_steps)) {
       const auto evaluations_before = sim.rate_evaluations();
@@ -217,14 +261,27 @@ RunSummary run(Simulation<2>& sim, const RunOptions& options, std::ostream& log)
         while (next_output <= sim.time()) next_output += settings.output.interval;
       }
       if (series) sim.timers().time("measurements", [&] { series->measure(sim); });
+      if (options.checkpoint_every > 0.0 && sim.time() >= next_checkpoint - 1e-12 * settings.end_time) {
+        save_checkpoint();
+        while (next_checkpoint <= sim.time()) next_checkpoint += options.checkpoint_every;
+      }
       progress.update(sim.time(), sim.step_count());
+      if (options.stop_requested && options.stop_requested->load()) {
+        summary.interrupted = true;
+        break;
+      }
     }
-  } catch (const SimulationError&) {
-    write_frame();  // the particles were rolled back to the last good state
+  } catch (const SimulationError& error) {
+    // The particles were rolled back to the last good state: keep it as a frame and a checkpoint.
+    write_frame();
+    save_checkpoint();
     progress.finish(sim.time(), sim.step_count());
-    throw;
+    if (!series) throw;
+    throw SimulationError(std::string(error.what()) + "; the last good state is in " + checkpoint +
+                          " (impulse run --restart)");
   }
   if (last_frame_time != sim.time()) write_frame();  // the final state, off the output grid
+  if (summary.interrupted) save_checkpoint();
   progress.finish(sim.time(), sim.step_count());
   summary.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   summary.steps = sim.step_count();

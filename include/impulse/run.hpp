@@ -1,5 +1,6 @@
 #pragma once
 // Driving a simulation to its end time: output frames, diagnostics, progress, the final report.
+#include <atomic>
 #include <cstdint>
 #include <ostream>
 #include <string>
@@ -13,6 +14,11 @@ struct RunOptions {
   bool quiet = false;               // no progress line
   std::int64_t max_steps = -1;      // stop after this many steps (benchmarks); -1: none
   bool write_output = true;         // frames and diagnostics
+  double checkpoint_every = 0.0;    // s of simulated time between checkpoints (<out>/checkpoint.bin); 0: none
+  std::string restart_from;         // continue from this checkpoint (of the same scene)
+  // Polled after every step; once true the run writes a frame and a checkpoint and returns
+  // (the command line sets it on Ctrl-C).
+  const std::atomic<bool>* stop_requested = nullptr;
 };
 
 struct RunSummary {
@@ -24,10 +30,14 @@ struct RunSummary {
   double particle_steps_per_second = 0.0;
   double particle_force_evaluations_per_second = 0.0;
   std::string output_directory;
+  bool interrupted = false;         // stopped on request before the end time
+  std::string checkpoint_file;      // the last checkpoint written, if any
 };
 
-// Runs until the end time (or max_steps). A SimulationError is rethrown after the last good
-// frame has been written.
+// Runs until the end time (or max_steps, or a stop request). A SimulationError is rethrown after
+// the last good state has been written as a frame and a checkpoint; its message names the file.
+// A run restarted from a checkpoint resumes the output files: each keeps its rows and frames up
+// to the checkpoint's time and continues from there.
 RunSummary run(Simulation<2>& simulation, const RunOptions& options, std::ostream& log);
 
 // The end-of-run report: wall time, steps, throughput, time per pass.

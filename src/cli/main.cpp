@@ -3,6 +3,8 @@
 #include <omp.h>
 
 #include <CLI/CLI.hpp>
+#include <atomic>
+#include <csignal>
 #include <cstdio>
 #include <iostream>
 
@@ -12,6 +14,15 @@
 #include "impulse/simulation.hpp"
 
 namespace {
+
+// Ctrl-C asks the run to stop after the current step (with a frame and a checkpoint); a second
+// Ctrl-C ends the program at once.
+std::atomic<bool> stop_requested{false};
+
+extern "C" void request_stop(int) {
+  stop_requested = true;
+  std::signal(SIGINT, SIG_DFL);
+}
 
 void print_check(const impulse::Simulation<2>& sim) {
   const auto& s = sim.settings();
@@ -59,6 +70,8 @@ int main(int argc, char** argv) {
   int threads = 0;
   bool quiet = false;
   long long max_steps = -1;
+  double checkpoint_every = 0.0;
+  std::string restart_from;
 
   auto* run = app.add_subcommand("run", "run a scene");
   run->add_option("scene", scene_file, "scene file (JSON)")->required();
@@ -67,6 +80,10 @@ int main(int argc, char** argv) {
   run->add_option("--threads", threads, "OpenMP threads (default: all cores)")->check(CLI::PositiveNumber);
   run->add_option("--max-steps", max_steps, "stop after this many steps (for benchmarks)");
   run->add_flag("--quiet", quiet, "no progress line");
+  run->add_option("--checkpoint-every", checkpoint_every,
+                  "write <out>/checkpoint.bin every this many seconds of simulated time")
+      ->check(CLI::PositiveNumber);
+  run->add_option("--restart", restart_from, "continue from a checkpoint written by a run of the same scene");
 
   auto* check = app.add_subcommand("check", "validate a scene and print what it will create");
   check->add_option("scene", scene_file, "scene file (JSON)")->required();
@@ -85,11 +102,21 @@ int main(int argc, char** argv) {
     options.output_directory = output_directory;
     options.quiet = quiet;
     options.max_steps = max_steps;
+    options.checkpoint_every = checkpoint_every;
+    options.restart_from = restart_from;
+    options.stop_requested = &stop_requested;
+    std::signal(SIGINT, request_stop);
     std::cerr << "impulse: " << settings.name << ", " << sim.particles().size() << " particles, "
               << omp_get_max_threads() << " thread(s)\n";
     const auto summary = impulse::run(sim, options, std::cerr);
     impulse::print_report(summary, sim.timers(), std::cerr);
     std::cerr << "output: " << summary.output_directory << "/fluid.pvd (open in ParaView)\n";
+    if (summary.interrupted) {
+      std::cerr << "impulse: interrupted at t = " << summary.simulated_time << " s; continue with: impulse run "
+                << scene_file << " --out " << summary.output_directory << " --restart " << summary.checkpoint_file
+                << " (and the same --set options)\n";
+      return 130;
+    }
     return 0;
   } catch (const impulse::InputError& e) {
     std::cerr << "impulse: error: " << e.what() << '\n';

@@ -2,29 +2,27 @@
 
 #include <iomanip>
 
-#include "impulse/errors.hpp"
 
 namespace impulse::output {
 
-BodyCsv::BodyCsv(const std::string& path, std::optional<double> still_water_level)
-    : out_(path), path_(path), still_water_level_(still_water_level) {
-  if (!out_) throw SimulationError("cannot write " + path);
-  out_ << "time_s,x_m,y_m,angle_rad,u_m_per_s,v_m_per_s,omega_rad_per_s,fluid_force_x_N_per_m,"
-          "fluid_force_y_N_per_m,fluid_torque_N_m_per_m,bottom_m,top_m,stopped"
-       << (still_water_level_ ? ",penetration_m\n" : "\n");
-}
+BodyCsv::BodyCsv(const std::string& path, std::optional<double> still_water_level, std::optional<double> resume_at)
+    : still_water_level_(still_water_level),
+      file_(path,
+            std::string("time_s,x_m,y_m,angle_rad,u_m_per_s,v_m_per_s,omega_rad_per_s,fluid_force_x_N_per_m,"
+                        "fluid_force_y_N_per_m,fluid_torque_N_m_per_m,bottom_m,top_m,stopped") +
+                (still_water_level ? ",penetration_m" : ""),
+            resume_at) {}
 
 void BodyCsv::write(double time, const bodies::Body& body) {
   const auto& s = body.state;
   const auto [bottom, top] = body.vertical_extent(s);
-  out_ << std::setprecision(12) << time << ',' << s.centre.x() << ',' << s.centre.y() << ',' << s.angle << ','
-       << s.velocity.x() << ',' << s.velocity.y() << ',' << s.angular_velocity << ',' << body.fluid_force.x() << ','
-       << body.fluid_force.y() << ',' << body.fluid_torque << ',' << bottom << ',' << top << ','
-       << (body.stopped ? 1 : 0);
-  if (still_water_level_) out_ << ',' << *still_water_level_ - bottom;
-  out_ << '\n';
-  out_.flush();
-  if (!out_) throw SimulationError("cannot write " + path_);
+  auto& out = file_.out();
+  out << std::setprecision(12) << time << ',' << s.centre.x() << ',' << s.centre.y() << ',' << s.angle << ','
+      << s.velocity.x() << ',' << s.velocity.y() << ',' << s.angular_velocity << ',' << body.fluid_force.x() << ','
+      << body.fluid_force.y() << ',' << body.fluid_torque << ',' << bottom << ',' << top << ','
+      << (body.stopped ? 1 : 0);
+  if (still_water_level_) out << ',' << *still_water_level_ - bottom;
+  file_.end_row();
 }
 
 }  // namespace impulse::output

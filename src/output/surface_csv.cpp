@@ -2,37 +2,22 @@
 
 #include <cmath>
 #include <iomanip>
+#include <sstream>
 #include <vector>
-
-#include "impulse/errors.hpp"
 
 namespace impulse::output {
 
-namespace {
-
-void check(std::ofstream& out, const std::string& path) {
-  out.flush();
-  if (!out) throw SimulationError("cannot write " + path);
-}
-
-}  // namespace
-
-SurfaceCsv::SurfaceCsv(const std::string& directory, const FreeSurfaceOutput& settings, double particle_spacing)
-    : settings_(settings),
-      particle_spacing_(particle_spacing),
-      profiles_path_(directory + "/surface_profiles.csv"),
-      gauges_path_(directory + "/surface_gauges.csv") {
-  if (!settings_.profile_times.empty()) {
-    profiles_.open(profiles_path_);
-    profiles_ << "time_s,x_m,surface_y_m,highest_particle_y_m\n";
-    check(profiles_, profiles_path_);
-  }
+SurfaceCsv::SurfaceCsv(const std::string& directory, const FreeSurfaceOutput& settings, double particle_spacing,
+                       std::optional<double> resume_at)
+    : settings_(settings), particle_spacing_(particle_spacing) {
+  if (!settings_.profile_times.empty())
+    profiles_ = std::make_unique<CsvFile>(directory + "/surface_profiles.csv",
+                                          "time_s,x_m,surface_y_m,highest_particle_y_m", resume_at);
   if (!settings_.gauges.empty()) {
-    gauges_.open(gauges_path_);
-    gauges_ << "time_s";
-    for (double x : settings_.gauges) gauges_ << ",gauge_" << x << "_y_m,gauge_" << x << "_highest_y_m";
-    gauges_ << '\n';
-    check(gauges_, gauges_path_);
+    std::ostringstream header;
+    header << "time_s";
+    for (double x : settings_.gauges) header << ",gauge_" << x << "_y_m,gauge_" << x << "_highest_y_m";
+    gauges_ = std::make_unique<CsvFile>(directory + "/surface_gauges.csv", header.str(), resume_at);
   }
 }
 
@@ -46,20 +31,21 @@ void SurfaceCsv::write_profile(double time, const diagnostics::FluidSampler& sam
     surface[k] = sampler.surface_by_fluid_fraction(x);
     highest[k] = sampler.surface_by_highest_particle(x, particle_spacing_, particle_spacing_);
   }
-  profiles_ << std::setprecision(10);
-  for (std::size_t k = 0; k < points; ++k)
-    profiles_ << time << ',' << from + static_cast<double>(k) * spacing << ',' << surface[k] << ',' << highest[k]
-              << '\n';
-  check(profiles_, profiles_path_);
+  for (std::size_t k = 0; k < points; ++k) {
+    if (k > 0) profiles_->out() << '\n';
+    profiles_->out() << std::setprecision(10) << time << ',' << from + static_cast<double>(k) * spacing << ','
+                     << surface[k] << ',' << highest[k];
+  }
+  profiles_->end_row();
 }
 
 void SurfaceCsv::write_gauges(double time, const diagnostics::FluidSampler& sampler) {
-  gauges_ << std::setprecision(10) << time;
+  auto& out = gauges_->out();
+  out << std::setprecision(10) << time;
   for (double x : settings_.gauges)
-    gauges_ << ',' << sampler.surface_by_fluid_fraction(x) << ','
-            << sampler.surface_by_highest_particle(x, particle_spacing_, particle_spacing_);
-  gauges_ << '\n';
-  check(gauges_, gauges_path_);
+    out << ',' << sampler.surface_by_fluid_fraction(x) << ','
+        << sampler.surface_by_highest_particle(x, particle_spacing_, particle_spacing_);
+  gauges_->end_row();
 }
 
 }  // namespace impulse::output

@@ -11,7 +11,9 @@
 #include <vtkXMLImageDataWriter.h>
 #include <vtkXMLPolyDataWriter.h>
 
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -100,6 +102,20 @@ void write_grid_vti(const std::string& path, const Vec<2>& origin, double spacin
     image->GetPointData()->AddArray(array);
   }
   write_xml<vtkXMLImageDataWriter>(path, image.GetPointer());
+}
+
+PvdCollection::PvdCollection(std::string path, std::optional<double> resume_at) : path_(std::move(path)) {
+  if (!resume_at) return;
+  // Our own format: one <DataSet timestep="t" ... file="f"/> per line.
+  std::ifstream in(path_);
+  const double last = *resume_at + 1e-12 * std::max(1.0, std::abs(*resume_at));
+  for (std::string line; std::getline(in, line);) {
+    const auto t = line.find("timestep=\""), f = line.find("file=\"");
+    if (t == std::string::npos || f == std::string::npos) continue;
+    const double time = std::strtod(line.c_str() + t + 10, nullptr);
+    const auto end = line.find('"', f + 6);
+    if (time <= last && end != std::string::npos) frames_.emplace_back(time, line.substr(f + 6, end - f - 6));
+  }
 }
 
 void PvdCollection::add(double time, const std::string& file) {

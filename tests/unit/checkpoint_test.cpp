@@ -4,9 +4,12 @@
 #include <omp.h>
 
 #include <cstring>
+#include <filesystem>
+#include <fstream>
 #include <sstream>
 
 #include "impulse/errors.hpp"
+#include "impulse/run.hpp"
 #include "impulse/scene/load_scene.hpp"
 #include "impulse/simulation.hpp"
 
@@ -101,4 +104,46 @@ TEST(Checkpoint, AnotherScenesCheckpointIsRefused) {
   } catch (const InputError& e) {
     EXPECT_STREQ(e.what(), "notes.txt: not a checkpoint of this scene: it does not start with IMPULSE-CHECKPOINT");
   }
+}
+
+// The command-line path: a run stopped part-way (as by Ctrl-C) and restarted from its checkpoint
+// leaves the same output files, byte for byte, as a run that went through.
+TEST(Checkpoint, RestartedRunWritesTheSameFiles) {
+  namespace fs = std::filesystem;
+  omp_set_num_threads(1);
+  auto settings = restart_scene("predictor_corrector", R"({ "type": "coupled", "density": 800 })");
+  settings.end_time = 0.06;
+  settings.output.interval = 0.005;
+  auto read = [](const std::string& path) {
+    std::ifstream in(path);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  RunOptions options;
+  options.quiet = true;
+  options.checkpoint_every = 0.02;
+  std::ostringstream log;
+  options.output_directory = testing::TempDir() + "impulse_restart_through";
+  fs::remove_all(options.output_directory);
+  Simulation<2> through(settings);
+  run(through, options, log);
+
+  const std::string through_directory = options.output_directory;
+  options.output_directory = testing::TempDir() + "impulse_restart_stopped";
+  fs::remove_all(options.output_directory);
+  {
+    Simulation<2> stopped(settings);
+    options.max_steps = 150;  // past the checkpoint at 0.02 s, before the one at 0.04 s
+    const auto summary = run(stopped, options, log);
+    EXPECT_LT(summary.simulated_time, 0.04);
+    EXPECT_GT(summary.simulated_time, 0.02);
+  }
+  Simulation<2> restarted(settings);
+  options.max_steps = -1;
+  options.restart_from = options.output_directory + "/checkpoint.bin";
+  run(restarted, options, log);
+  for (const char* file : {"diagnostics.csv", "fluid.pvd", "bodies/box.csv", "fluid_000010.vtp"}) {
+    ASSERT_TRUE(fs::exists(options.output_directory + "/" + file)) << file;
+    EXPECT_EQ(read(through_directory + "/" + file), read(options.output_directory + "/" + file)) << file;
+  }
+  omp_set_num_threads(omp_get_num_procs());
 }

@@ -57,7 +57,10 @@ TEST(RunFailures, DensityOutOfBandStopsTheRunAfterTheLastGoodFrame) {
     EXPECT_NE(message.find("step 1 (t = "), std::string::npos) << message;
     EXPECT_NE(message.find("(fluid) at ("), std::string::npos) << message;
     EXPECT_NE(message.find("limit /limits/density_band = 0.1 %"), std::string::npos) << message;
+    EXPECT_NE(message.find("the last good state is in " + options.output_directory + "/checkpoint.bin"),
+              std::string::npos) << message;
   }
+  EXPECT_TRUE(fs::exists(options.output_directory + "/checkpoint.bin"));
   EXPECT_EQ(sim.step_count(), 0);
   EXPECT_EQ(by_id(), before);  // rolled back to the last good state
   EXPECT_TRUE(fs::exists(options.output_directory + "/fluid_000000.vtp"));

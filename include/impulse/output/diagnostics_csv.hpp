@@ -1,10 +1,11 @@
 #pragma once
 // diagnostics.csv: one row per output time; the header names every column with its unit.
 #include <cstdint>
-#include <fstream>
+#include <optional>
 #include <string>
 
 #include "impulse/diagnostics/conservation.hpp"
+#include "impulse/output/csv_file.hpp"
 
 namespace impulse::output {
 
@@ -21,12 +22,11 @@ struct DiagnosticsRow {
 
 class DiagnosticsCsv {
  public:
-  explicit DiagnosticsCsv(const std::string& path);
+  explicit DiagnosticsCsv(const std::string& path, std::optional<double> resume_at = {});
   void write(const DiagnosticsRow& row);
 
  private:
-  std::ofstream out_;
-  std::string path_;
+  CsvFile file_;
 };
 
 }  // namespace impulse::output

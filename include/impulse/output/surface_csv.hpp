@@ -4,25 +4,27 @@
 //                         one row per point of each profile, at the scene's profile times
 //   surface_gauges.csv    time_s, then for each gauge x: gauge_<x>_y_m and gauge_<x>_highest_y_m
 // y is the height above y = 0 (the tank floor in the shipped scenes); NaN where a column holds no fluid.
-#include <fstream>
+#include <memory>
+#include <optional>
 #include <string>
 
 #include "impulse/diagnostics/fluid_sampler.hpp"
+#include "impulse/output/csv_file.hpp"
 #include "impulse/scene/settings.hpp"
 
 namespace impulse::output {
 
 class SurfaceCsv {
  public:
-  SurfaceCsv(const std::string& directory, const FreeSurfaceOutput& settings, double particle_spacing);
+  SurfaceCsv(const std::string& directory, const FreeSurfaceOutput& settings, double particle_spacing,
+             std::optional<double> resume_at = {});
   void write_profile(double time, const diagnostics::FluidSampler& sampler);
   void write_gauges(double time, const diagnostics::FluidSampler& sampler);
 
  private:
   FreeSurfaceOutput settings_;
   double particle_spacing_;
-  std::string profiles_path_, gauges_path_;
-  std::ofstream profiles_, gauges_;
+  std::unique_ptr<CsvFile> profiles_, gauges_;  // only those the settings ask for
 };
 
 }  // namespace impulse::output

@@ -4,6 +4,7 @@
 // on Apply, and a .pvd collection per kind that opens the whole run as a time series.
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <span>
 #include <string>
 #include <utility>
@@ -37,10 +38,12 @@ void write_grid_vti(const std::string& path, const Vec<2>& origin, double spacin
                     std::span<const GridField> fields);
 
 // A .pvd time collection, rewritten after every added frame so an interrupted run stays readable.
+// Resumed after a restart at time t, it keeps the frames up to t of the file already there.
 class PvdCollection {
  public:
-  explicit PvdCollection(std::string path) : path_(std::move(path)) {}
+  explicit PvdCollection(std::string path, std::optional<double> resume_at = {});
   void add(double time, const std::string& file_relative_to_collection);
+  std::size_t size() const { return frames_.size(); }
 
  private:
   std::string path_;
