@@ -8,6 +8,11 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+option(IMPULSE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer (for the unit tests)" OFF)
+if(IMPULSE_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 option(IMPULSE_NATIVE "Optimise for the build machine's CPU (-march=native); binaries are then not portable" OFF)
 
 # Every dependency comes from a Debian 12 package (tools/install-deps.sh).

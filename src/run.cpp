@@ -112,7 +112,7 @@ class OutputSeries {
                         sim.removed_particles(), sim.correction_fallbacks(),
                         diagnostics::measure_fluid(sim.particles(), sim.settings().gravity,
                                                    sim.settings().reference_density),
-                        sim.fluid_inside_bodies()});
+                        sim.fluid_inside_bodies(), sim.fluid_inside_walls()});
     ++frame_;
   }
 

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "impulse/boundaries/dynamic_boundary.hpp"
+#include "impulse/boundaries/wall_leaks.hpp"
 #include "impulse/errors.hpp"
 #include "impulse/fluid/lo_shao_corrected.hpp"
 #include "impulse/fluid/particle_shifting.hpp"
@@ -177,6 +178,12 @@ void Simulation<Dim>::create_bullet_world() {
 
 template <int Dim>
 Simulation<Dim>::~Simulation() = default;
+
+template <int Dim>
+std::size_t Simulation<Dim>::fluid_inside_walls() const {
+  return boundaries::fluid_inside_walls(settings_.walls, settings_.particle_spacing, particles_.position,
+                                        particles_.kind);
+}
 
 template <int Dim>
 std::size_t Simulation<Dim>::fluid_inside_bodies() const {

@@ -20,6 +20,7 @@ impulse_test(viscous_operators_test unit unit/viscous_operators_test.cpp)
 impulse_test(momentum_test unit invariants/momentum_test.cpp)
 impulse_test(threads_test unit invariants/threads_test.cpp)
 impulse_test(checkpoint_test unit unit/checkpoint_test.cpp)
+impulse_test(wall_leaks_test unit unit/wall_leaks_test.cpp)
 impulse_test(scenes_test unit smoke/scenes_test.cpp)
 
 # The command-line program: bad input is one clear message and a non-zero exit code.

@@ -53,8 +53,10 @@ class Simulation {
   std::int64_t correction_fallbacks() const { return correction_fallbacks_; }
   // Rigid bodies, in scene order: state, fluid load (of the last rate evaluation), particle ids.
   const std::vector<bodies::Body>& bodies() const { return bodies_; }
-  // Fluid particles inside any body now (bodies::fluid_inside); 0 in a sound run.
+  // Fluid particles inside any body now (bodies::fluid_inside), or through a wall
+  // (boundaries/wall_leaks.hpp); 0 in a sound run.
   std::size_t fluid_inside_bodies() const;
+  std::size_t fluid_inside_walls() const;
   // Vorticity of every particle now (zero for walls), s^-1; computed on demand, for output.
   std::vector<double> vorticity();
 

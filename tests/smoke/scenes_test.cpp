@@ -27,6 +27,7 @@ TEST_P(ShippedScene, RunsAFewSteps) {
   EXPECT_TRUE(fs::exists(options.output_directory + "/diagnostics.csv"));
   EXPECT_EQ(sim.removed_particles(), 0);
   EXPECT_EQ(sim.fluid_inside_bodies(), 0u);
+  EXPECT_EQ(sim.fluid_inside_walls(), 0u);
   if (const auto& surface = sim.settings().output.free_surface; surface && !surface->gauges.empty()) {
     EXPECT_TRUE(fs::exists(options.output_directory + "/surface_gauges.csv"));  // its first row is at t = 0
   }

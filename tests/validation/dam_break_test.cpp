@@ -87,6 +87,7 @@ TEST(DamBreak, SurgeFrontAgainstMartinMoyce) {
     std::printf("  T = %.3f  Z_exp = %.3f  Z_sim = %.3f  Z_sim(T - dT) = %.3f\n", T[k], Z[k], front.at(T[k]),
                 front.at(T[k] - best_shift));
   EXPECT_EQ(sim.removed_particles(), 0);
+  EXPECT_EQ(sim.fluid_inside_walls(), 0u);
   EXPECT_LE(raw, 0.20);
   EXPECT_LE(best, 0.03);
 }

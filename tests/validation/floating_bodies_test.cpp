@@ -60,6 +60,7 @@ TEST(FloatingBodies, BoxesSettleToTheArchimedesDraft) {
     EXPECT_EQ(bodies::fluid_inside(sim.bodies()[b], settings.bodies[b].shape, sim.particles().position, sim.particles().kind), 0u);
   }
   EXPECT_EQ(sim.removed_particles(), 0);
+  EXPECT_EQ(sim.fluid_inside_walls(), 0u);
 }
 
 TEST(FloatingBodies, DenseCylinderSinksAndRestsOnTheBottom) {
@@ -95,4 +96,5 @@ TEST(FloatingBodies, DenseCylinderSinksAndRestsOnTheBottom) {
   EXPECT_LT(cylinder.state.velocity.norm(), 0.01);
   EXPECT_GT(lowest_body_particle, 0.4 * dp);  // its first ring, dp/2 inside, never went through the floor
   EXPECT_EQ(bodies::fluid_inside(cylinder, settings.bodies[0].shape, sim.particles().position, sim.particles().kind), 0u);
+  EXPECT_EQ(sim.fluid_inside_walls(), 0u);
 }

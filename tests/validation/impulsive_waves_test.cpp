@@ -83,6 +83,7 @@ TEST(CylinderEntry, CoupledPenetrationFollowsTheExperiment) {
   // (docs/validation.md). The bound asserted is the measured value's, 0.15 D, so a regression fails.
   EXPECT_LT(worst, 0.15 * diameter);
   EXPECT_EQ(most_inside, 0u);
+  EXPECT_EQ(sim.fluid_inside_walls(), 0u);
 }
 
 TEST(ScottRussell, PrescribedWaveTravelsAtTheSolitaryCelerity) {
@@ -122,6 +123,7 @@ TEST(ScottRussell, PrescribedWaveTravelsAtTheSolitaryCelerity) {
               theory, 100.0 * (celerity / theory - 1.0));
   EXPECT_GT(amplitude, 0.1 * depth);  // a wave of finite amplitude formed
   EXPECT_EQ(sim.fluid_inside_bodies(), 0u);
+  EXPECT_EQ(sim.fluid_inside_walls(), 0u);
   EXPECT_NEAR(celerity / theory, 1.0, 0.10);
 }
 
@@ -150,6 +152,7 @@ TEST(SlidingWedge, PrescribedSurfaceExtremesAtOneSecond) {
               sim.time(), settings.particle_spacing, highest, x_highest, highest_reference, lowest, x_lowest,
               lowest_reference);
   EXPECT_EQ(sim.fluid_inside_bodies(), 0u);
+  EXPECT_EQ(sim.fluid_inside_walls(), 0u);
   EXPECT_NEAR(highest, highest_reference, 0.03);  // measured: 1.0705 m (-0.0045 m)
   // The target is 0.03 m; the trough is 0.032 m shallower than the paper's 0.764 m (measured 0.7961 m,
   // uncorrected 0.7976 m), so the bound is 0.04 m. The source does not say whether 0.764 m is measured

@@ -39,6 +39,7 @@ TEST(Poiseuille, SteadyProfileMatchesTheExactSolution) {
               "profile RMS error %.3f %% of the peak\n",
               fluid, sim.time(), centre_sim / centre, centre_exact / centre, 100 * centre_error, 100 * rms);
   EXPECT_EQ(sim.removed_particles(), 0);
+  EXPECT_EQ(sim.fluid_inside_walls(), 0u);
   EXPECT_LT(std::abs(centre_error), 0.02);
   EXPECT_LT(rms, 0.02);
 }

@@ -2,6 +2,7 @@
 // is lost, and the pressure of the bottom row is hydrostatic, rho0 g (depth - y), within 3 %.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -39,7 +40,45 @@ TEST(StillWater, StaysAtRestWithHydrostaticPressure) {
               100 * relative, bottom);
   EXPECT_EQ(p.count(Kind::fluid), fluid_at_start);
   EXPECT_EQ(sim.removed_particles(), 0);
+  EXPECT_EQ(sim.fluid_inside_walls(), 0u);
   EXPECT_GE(bottom, 40);
   EXPECT_LT(max_speed, 0.01 * std::sqrt(g * depth));
   EXPECT_LT(std::abs(relative), 0.03);
+}
+
+// A long run: 20 s of still water at a coarse resolution. No particle lost or through a wall at
+// any sampled time, the water at rest at the end, and the total energy drift reported and bounded.
+TEST(StillWater, TwentySecondsWithoutLeaksOrDrift) {
+  const double depth = 0.5, dp = 0.025, g = 9.81;
+  Simulation<2> sim(load_scene(IMPULSE_SOURCE_DIR "/scenes/still_water_2d.json",
+                               {"/particle_spacing=" + std::to_string(dp), "/time/end=20"}));
+  auto energy = [&] {
+    double e = 0.0;
+    const auto& p = sim.particles();
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if (p.kind[i] == Kind::fluid) e += p.mass[i] * (0.5 * p.velocity[i].squaredNorm() + g * p.position[i].y());
+    return e;
+  };
+  const double energy_at_start = energy();
+  std::size_t most_inside_walls = 0;
+  double worst_drift = 0.0, next_sample = 0.5;
+  while (sim.time() < 20.0) {
+    sim.step();
+    if (sim.time() < next_sample) continue;
+    next_sample += 0.5;
+    most_inside_walls = std::max(most_inside_walls, sim.fluid_inside_walls());
+    worst_drift = std::max(worst_drift, std::abs(energy() / energy_at_start - 1.0));
+  }
+  double max_speed = 0.0;
+  for (std::size_t i = 0; i < sim.particles().size(); ++i)
+    if (sim.particles().kind[i] == Kind::fluid) max_speed = std::max(max_speed, sim.particles().velocity[i].norm());
+  std::printf("still water, dp = %.3f m, 20 s (%lld steps): max speed %.2e m/s (%.2f %% of sqrt(g depth)), largest "
+              "|E/E0 - 1| %.2e (E = kinetic + potential above the floor), %zu particles inside walls at worst, "
+              "%lld removed\n",
+              dp, static_cast<long long>(sim.step_count()), max_speed, 100.0 * max_speed / std::sqrt(g * depth),
+              worst_drift, most_inside_walls, static_cast<long long>(sim.removed_particles()));
+  EXPECT_LT(max_speed, 0.01 * std::sqrt(g * depth));
+  EXPECT_EQ(sim.removed_particles(), 0);
+  EXPECT_EQ(most_inside_walls, 0u);
+  EXPECT_LT(worst_drift, 1e-2);
 }

@@ -17,7 +17,8 @@ struct DiagnosticsRow {
   std::int64_t removed = 0;
   std::int64_t correction_fallbacks = 0;
   diagnostics::Conservation<2> fluid;
-  std::size_t fluid_inside_bodies = 0;  // a leak check: 0 in a sound run
+  std::size_t fluid_inside_bodies = 0;  // leak checks: 0 in a sound run
+  std::size_t fluid_inside_walls = 0;
 };
 
 class DiagnosticsCsv {
