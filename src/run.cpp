@@ -8,13 +8,16 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
 #include <memory>
 #include <optional>
+#include <sstream>
 
 #include "impulse/diagnostics/conservation.hpp"
 #include "impulse/diagnostics/fluid_sampler.hpp"
 #include "impulse/errors.hpp"
 #include "impulse/output/body_csv.hpp"
+#include "impulse/output/csv_file.hpp"
 #include "impulse/output/diagnostics_csv.hpp"
 #include "impulse/output/progress.hpp"
 #include "impulse/output/surface_csv.hpp"
@@ -76,7 +79,15 @@ class OutputSeries {
       grid_ = std::make_unique<output::PvdCollection>(directory + "/vorticity_grid.pvd", resume_at);
       grid_frame_ = static_cast<int>(grid_->size());
     }
+    if (const auto& probes = settings_.pressure_probes) {
+      std::ostringstream header;
+      header << "time_s";
+      for (const auto& x : probes->points) header << ",p_" << x.x() << '_' << x.y() << "_Pa";
+      probes_ = std::make_unique<output::CsvFile>(directory + "/probes.csv", header.str(), resume_at);
+      probe_times_ = Schedule::every(probes->interval, scene.end_time);
+    }
     if (resume_at) {  // what was due up to then was written before the checkpoint
+      probe_times_.due(*resume_at);
       profile_times_.due(*resume_at);
       gauge_times_.due(*resume_at);
       grid_times_.due(*resume_at);
@@ -87,13 +98,23 @@ class OutputSeries {
   void measure(Simulation<2>& sim) {
     const double t = sim.time();
     const bool profile = profile_times_.due(t), gauge = gauge_times_.due(t), grid = grid_times_.due(t);
-    if (!profile && !gauge && !grid) return;
+    const bool probe = probe_times_.due(t);
+    if (!profile && !gauge && !grid && !probe) return;
     // Vorticity first: it refreshes the neighbour list, which may reorder the particles.
     const std::vector<double> omega = grid ? sim.vorticity() : std::vector<double>{};
     const diagnostics::FluidSampler sampler(sim.particles(), sim.settings().kernel, sim.settings().smoothing_length());
     if (profile) surface_->write_profile(t, sampler);
     if (gauge) surface_->write_gauges(t, sampler);
     if (grid) write_vorticity_grid(t, sampler, omega);
+    if (probe) {
+      // Where the kernel sees less than a tenth of a full neighbourhood of fluid, no pressure.
+      probes_->out() << std::setprecision(10) << t;
+      for (const auto& x : settings_.pressure_probes->points) {
+        const bool wet = sampler.fluid_fraction(x) >= 0.1;
+        probes_->out() << ',' << (wet ? sampler.interpolate(x, sim.particles().pressure, 0.1) : std::nan(""));
+      }
+      probes_->end_row();
+    }
   }
 
   void write(Simulation<2>& sim) {
@@ -169,7 +190,8 @@ class OutputSeries {
   output::DiagnosticsCsv diagnostics_;
   int frame_;
   std::unique_ptr<output::SurfaceCsv> surface_;
-  Schedule profile_times_, gauge_times_, grid_times_;
+  Schedule profile_times_, gauge_times_, grid_times_, probe_times_;
+  std::unique_ptr<output::CsvFile> probes_;
   std::unique_ptr<output::PvdCollection> grid_;
   int grid_frame_ = 0;
 };

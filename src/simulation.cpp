@@ -70,6 +70,19 @@ std::variant<boundaries::OpenSpace<Dim>, boundaries::PeriodicSpace<Dim>> make_sp
 }  // namespace
 
 template <int Dim>
+auto make_diffusion(const Settings<Dim>& s) {
+  using Diffusion = std::variant<fluid::NoDensityDiffusion, fluid::MolteniColagrossiDiffusion, fluid::FourtakasDiffusion>;
+  if (s.density_diffusion <= 0.0) return Diffusion(fluid::NoDensityDiffusion{});
+  const double h = s.smoothing_length();
+  const fluid::MolteniColagrossiDiffusion plain{s.density_diffusion * h * s.sound_speed, 0.01 * h * h};
+  if (s.density_diffusion_form == DensityDiffusionForm::molteni_colagrossi) return Diffusion(plain);
+  fluid::FourtakasDiffusion fourtakas{plain, s.reference_density,
+                                      s.gamma / (s.sound_speed * s.sound_speed), 1.0 / s.gamma, {}};
+  for (int d = 0; d < Dim; ++d) fourtakas.gravity[static_cast<std::size_t>(d)] = s.gravity[d];
+  return Diffusion(fourtakas);
+}
+
+template <int Dim>
 Simulation<Dim>::Simulation(const Settings<Dim>& settings)
     : settings_(settings),
       eos_{settings.reference_density, settings.sound_speed, settings.gamma, settings.background_pressure},
@@ -77,11 +90,7 @@ Simulation<Dim>::Simulation(const Settings<Dim>& settings)
       viscosity_(make_viscosity(settings)),
       correction_(make_correction(settings)),
       space_(make_space(settings)),
-      diffusion_(settings.density_diffusion > 0.0
-                     ? Diffusion(fluid::MolteniColagrossiDiffusion{
-                           settings.density_diffusion * settings.smoothing_length() * settings.sound_speed,
-                           0.01 * settings.smoothing_length() * settings.smoothing_length()})
-                     : Diffusion(fluid::NoDensityDiffusion{})),
+      diffusion_(make_diffusion(settings)),
       density_filter_(make_density_filter(settings)),
       integrator_(make_integrator(settings)) {
   create_particles();

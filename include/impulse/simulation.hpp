@@ -72,7 +72,8 @@ class Simulation {
   using Integrator = std::variant<integrators::PredictorCorrector, integrators::Verlet<Dim>>;
   using Correction = std::variant<fluid::NoCorrection, fluid::CorrectViscous, fluid::CorrectAll>;
   using Space = std::variant<boundaries::OpenSpace<Dim>, boundaries::PeriodicSpace<Dim>>;
-  using Diffusion = std::variant<fluid::NoDensityDiffusion, fluid::MolteniColagrossiDiffusion>;
+  using Diffusion =
+      std::variant<fluid::NoDensityDiffusion, fluid::MolteniColagrossiDiffusion, fluid::FourtakasDiffusion>;
 
   void create_particles();
   void refresh_neighbours();

@@ -152,6 +152,9 @@ void read_density_filter(JsonObject& root, Settings<Dim>& s) {
   s.density_diffusion = f.number("delta_sph", 0.0);
   if (s.density_diffusion < 0.0 || s.density_diffusion > 1.0)
     f.fail("delta_sph", "expected a delta-SPH coefficient in [0, 1], found " + describe(f.at("delta_sph")));
+  s.density_diffusion_form = f.choice("delta_sph_form", {"fourtakas", "molteni_colagrossi"}, "fourtakas") == "fourtakas"
+                                 ? DensityDiffusionForm::fourtakas
+                                 : DensityDiffusionForm::molteni_colagrossi;
   s.density_filter_every = f.integer("every", 30, 1, 1000000);  // kept when off, so --set can toggle
   f.finish();
 }
@@ -308,6 +311,14 @@ void read_output(JsonObject& root, Settings<Dim>& s) {
       g.fail("spacing", "expected at most 20000 grid nodes along an axis, found spacing " + describe(g.raw().value("spacing", json(grid.spacing))));
     g.finish();
     s.output.vorticity_grid = grid;
+  }
+  if (o.has("pressure_probes")) {
+    JsonObject p = o.object("pressure_probes");
+    PressureProbesOutput probes;
+    probes.points = scene::as_points<2>(p.at("points"), p.path_of("points"), s.file, 1);
+    probes.interval = p.positive("interval", s.output.interval);
+    p.finish();
+    s.output.pressure_probes = probes;
   }
   if (o.has("still_water_level")) s.output.still_water_level = o.number("still_water_level");
   o.finish();

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "impulse/diagnostics/fluid_sampler.hpp"
 #include "impulse/scene/load_scene.hpp"
 #include "impulse/simulation.hpp"
 
@@ -81,4 +82,33 @@ TEST(StillWater, TwentySecondsWithoutLeaksOrDrift) {
   EXPECT_EQ(sim.removed_particles(), 0);
   EXPECT_EQ(most_inside_walls, 0u);
   EXPECT_LT(worst_drift, 1e-2);
+}
+
+// delta-SPH at rest: the Fourtakas et al. (2019) form keeps the hydrostatic pressure at the bottom;
+// the plain Molteni & Colagrossi term diffuses the hydrostatic density gradient away.
+TEST(StillWater, FourtakasDeltaSphKeepsTheHydrostaticPressure) {
+  const double depth = 0.5, dp = 0.02, g = 9.81, probe_y = 0.01;
+  auto bottom_pressure = [&](const std::string& form) {
+    Simulation<2> sim(load_scene(IMPULSE_SOURCE_DIR "/scenes/still_water_2d.json",
+                                 {"/particle_spacing=" + std::to_string(dp),
+                                  R"(/density_filter={"type": "none", "delta_sph": 0.1, "delta_sph_form": ")" + form + "\"}"}));
+    double sum = 0.0;
+    int samples = 0;
+    while (sim.time() < 2.0) {
+      sim.step();
+      if (sim.time() < 1.0) continue;
+      const diagnostics::FluidSampler sampler(sim.particles(), sim.settings().kernel, sim.settings().smoothing_length());
+      sum += sampler.interpolate({0.5, probe_y}, sim.particles().pressure, 0.1);
+      ++samples;
+    }
+    return sum / samples;
+  };
+  const double hydrostatic = 1000.0 * g * (depth - probe_y);
+  const double fourtakas = bottom_pressure("fourtakas"), plain = bottom_pressure("molteni_colagrossi");
+  std::printf("mean pressure at (0.5, %.2f) m over 1-2 s: Fourtakas %.1f Pa (%+.2f %%), Molteni-Colagrossi %.1f Pa "
+              "(%+.2f %%), hydrostatic %.1f Pa\n",
+              probe_y, fourtakas, 100.0 * (fourtakas / hydrostatic - 1.0), plain, 100.0 * (plain / hydrostatic - 1.0),
+              hydrostatic);
+  EXPECT_NEAR(fourtakas / hydrostatic, 1.0, 0.01);
+  EXPECT_LT(plain / hydrostatic, 0.95);  // the known defect the Fourtakas form removes
 }

@@ -17,6 +17,7 @@ namespace impulse {
 
 enum class IntegratorType { predictor_corrector, verlet };
 enum class DensityFilterType { none, shepard };
+enum class DensityDiffusionForm { fourtakas, molteni_colagrossi };
 
 template <int Dim>
 struct Box {
@@ -69,6 +70,12 @@ struct VorticityGridOutput {
   double spacing = 0.0;                   // m between grid nodes
 };
 
+// Pressure at fixed points over time (probes.csv), Shepard-interpolated from the fluid.
+struct PressureProbesOutput {
+  std::vector<Vec<2>> points;             // m
+  double interval = 0.0;                  // s between rows
+};
+
 struct OutputSettings {
   std::string directory;
   double interval = 0.0;  // s of simulated time between frames
@@ -77,6 +84,7 @@ struct OutputSettings {
   bool write_boundaries = true;
   std::optional<FreeSurfaceOutput> free_surface;
   std::optional<VorticityGridOutput> vorticity_grid;
+  std::optional<PressureProbesOutput> pressure_probes;
   std::optional<double> still_water_level;  // m: body CSVs add penetration = level - lowest point
 };
 
@@ -108,7 +116,8 @@ struct Settings {
   double correction_min_reciprocal_condition = 0.1;  // Bonet-Lok fallback criterion
   DensityFilterType density_filter = DensityFilterType::shepard;
   int density_filter_every = 30;
-  double density_diffusion = 0.0;         // delta of Molteni & Colagrossi's delta-SPH term; 0: off
+  double density_diffusion = 0.0;         // delta of the delta-SPH term; 0: off
+  DensityDiffusionForm density_diffusion_form = DensityDiffusionForm::fourtakas;
   IntegratorType integrator = IntegratorType::predictor_corrector;
   double cfl = 0.2;
   std::optional<double> fixed_time_step;  // s
