@@ -42,7 +42,7 @@ G = 9.81
 CASES = {
     "dam_break": {
         "scene": "scenes/dam_break_2d.json",
-        "coarse": ["/particle_spacing=0.0028575", "/time/end=0.3", "/output/interval=0.01"],
+        "coarse": ["/particle_spacing=0.0028575", "/time/end=0.5", "/output/interval=0.01"],  # past the wall impact (0.31 s)
         "expected_speed": 2.0 * math.sqrt(G * 0.1143),  # the surge front, 2 sqrt(g H)
         "alpha": 0.02,
     },
@@ -54,7 +54,7 @@ CASES = {
     },
 }
 
-CFL = [0.1, 0.2, 0.3, 0.4, 0.6, 0.8]
+CFL = [0.1, 0.2, 0.4, 0.8]
 C0_MULTIPLE = [5, 10, 20, 40]
 H_OVER_DP = [1.0, 1.2, 1.4142, 1.7, 2.0]
 KERNELS = ["quadratic", "cubic_spline", "wendland_c2"]
