@@ -198,7 +198,8 @@ template <int Dim>
 std::size_t Simulation<Dim>::fluid_inside_bodies() const {
   std::size_t inside = 0;
   for (std::size_t b = 0; b < bodies_.size(); ++b)
-    inside += bodies::fluid_inside(bodies_[b], settings_.bodies[b].shape, particles_.position, particles_.kind);
+    inside += bodies::fluid_inside(bodies_[b], settings_.bodies[b].shape, particles_.position, particles_.kind,
+                                   0.5 * settings_.particle_spacing);
   return inside;
 }
 

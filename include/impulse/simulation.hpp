@@ -53,8 +53,8 @@ class Simulation {
   std::int64_t correction_fallbacks() const { return correction_fallbacks_; }
   // Rigid bodies, in scene order: state, fluid load (of the last rate evaluation), particle ids.
   const std::vector<bodies::Body>& bodies() const { return bodies_; }
-  // Fluid particles inside any body now (bodies::fluid_inside), or through a wall
-  // (boundaries/wall_leaks.hpp); 0 in a sound run.
+  // Fluid particles inside any body (bodies::fluid_inside) or a wall (boundaries/wall_leaks.hpp)
+  // deeper than the first row of its boundary particles, dp/2; 0 in a sound run.
   std::size_t fluid_inside_bodies() const;
   std::size_t fluid_inside_walls() const;
   // Vorticity of every particle now (zero for walls), s^-1; computed on demand, for output.

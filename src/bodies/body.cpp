@@ -170,11 +170,14 @@ void place_body_particles(std::span<const Body> bodies, std::span<const std::int
 }
 
 std::size_t fluid_inside(const Body& body, const Shape& shape, std::span<const Vec<2>> position,
-                         std::span<const Kind> kind) {
+                         std::span<const Kind> kind, double depth) {
   std::size_t inside = 0;
   const Mat<2> to_body_frame = rotation(-body.state.angle);
-  for (std::size_t i = 0; i < position.size(); ++i)
-    if (kind[i] == Kind::fluid) inside += contains(shape, to_body_frame * (position[i] - body.state.centre) + body.initial.centre);
+  for (std::size_t i = 0; i < position.size(); ++i) {
+    if (kind[i] != Kind::fluid) continue;
+    const Vec<2> local = to_body_frame * (position[i] - body.state.centre) + body.initial.centre;
+    inside += depth <= 0.0 ? contains(shape, local) : depth_inside(shape, local) > depth;
+  }
   return inside;
 }
 

@@ -93,6 +93,26 @@ bool contains(const Shape& s, const Point& x) {
   return false;
 }
 
+double depth_inside(const Shape& s, const Point& x) {
+  if (!contains(s, x)) return 0.0;
+  switch (s.type) {
+    case Shape::Type::box:
+      return std::min({x.x() - s.min.x(), s.max.x() - x.x(), x.y() - s.min.y(), s.max.y() - x.y()});
+    case Shape::Type::circle: return s.radius - (x - s.center).norm();
+    case Shape::Type::polygon: {
+      double depth = std::numeric_limits<double>::infinity();
+      const auto& v = s.vertices;
+      for (std::size_t i = 0; i < v.size(); ++i) {
+        const Point a = v[i], edge = v[(i + 1) % v.size()] - a;
+        const double along = std::clamp((x - a).dot(edge) / edge.squaredNorm(), 0.0, 1.0);
+        depth = std::min(depth, (x - (a + along * edge)).norm());
+      }
+      return depth;
+    }
+  }
+  return 0.0;
+}
+
 bool is_convex(const Shape& s) {
   if (s.type != Shape::Type::polygon) return true;
   const auto& v = s.vertices;

@@ -69,9 +69,10 @@ void sum_fluid_loads(std::span<const std::int64_t> id, std::span<const Kind> kin
                      std::span<const Vec<2>> position, std::span<const double> mass,
                      std::span<const Vec<2>> acceleration, std::span<Body> bodies);
 
-// Fluid particles inside a body's shape (as given at t = 0, moved with the body) now: a check
-// for leaks through the body's boundary particles, 0 in a sound run.
+// Fluid particles inside a body's shape (as given at t = 0, moved with the body) deeper than
+// `depth` (m): a check for leaks through the body's boundary particles, 0 in a sound run. The
+// run's check takes dp/2, the body's first row of particles, as for walls.
 std::size_t fluid_inside(const Body& body, const Shape& shape, std::span<const Vec<2>> position,
-                         std::span<const Kind> kind);
+                         std::span<const Kind> kind, double depth = 0.0);
 
 }  // namespace impulse::bodies

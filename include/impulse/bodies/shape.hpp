@@ -23,6 +23,8 @@ Point centroid(const Shape& shape);
 // I_zz / m about the centroid, m^2 (uniform density): the moment of inertia per unit mass.
 double polar_moment_per_mass(const Shape& shape);
 bool contains(const Shape& shape, const Point& x);
+// How far inside the shape x lies (distance to its surface), m; 0 or less outside.
+double depth_inside(const Shape& shape, const Point& x);
 bool is_convex(const Shape& shape);
 
 // The closed outline (counter-clockwise vertices; a circle as a polygon with about one
