@@ -119,3 +119,23 @@ TEST(Shape, PolygonParticlesCoverTheSurfaceWithoutCrowding) {
       EXPECT_LT(nearest, 1.0 * dp) << "edge " << e << " at t = " << t;
     }
 }
+
+TEST(Shape, DepthInsideIsTheDistanceToTheSurface) {
+  Shape box;
+  box.min = Vec<2>(1.0, 2.0);
+  box.max = Vec<2>(1.3, 2.4);
+  EXPECT_NEAR(depth_inside(box, Vec<2>(1.15, 2.2)), 0.15, 1e-15);  // centre: the nearer sides
+  EXPECT_NEAR(depth_inside(box, Vec<2>(1.29, 2.2)), 0.01, 1e-15);
+  EXPECT_EQ(depth_inside(box, Vec<2>(1.31, 2.2)), 0.0);              // outside
+  Shape circle;
+  circle.type = Shape::Type::circle;
+  circle.center = Vec<2>(0.5, 0.5);
+  circle.radius = 0.055;
+  EXPECT_NEAR(depth_inside(circle, Vec<2>(0.5, 0.46)), 0.015, 1e-15);
+  const Shape triangle = wedge();
+  // The incentre of the 0.5 m right triangle lies r = (a + b - c)/2 from every side.
+  const double r = (0.5 + 0.5 - 0.5 * std::sqrt(2.0)) / 2.0;
+  EXPECT_NEAR(depth_inside(triangle, Vec<2>(r, r)), r, 1e-12);
+  EXPECT_NEAR(depth_inside(triangle, Vec<2>(0.1, 0.02)), 0.02, 1e-12);
+  EXPECT_EQ(depth_inside(triangle, Vec<2>(0.4, 0.4)), 0.0);
+}
