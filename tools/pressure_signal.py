@@ -41,9 +41,12 @@ def main():
         ax.plot(t, p, lw=0.8, label=label)
         dt = np.median(np.diff(t))
         width = max(1, int(round(args.window / dt)))
-        smooth = np.convolve(p, np.ones(width) / width, mode="same")
-        late = (t >= t[len(t) // 2]) & np.isfinite(p)
-        inner = late & (np.arange(len(t)) >= width) & (np.arange(len(t)) < len(t) - width)
+        finite = np.isfinite(p)
+        smooth = np.convolve(np.where(finite, p, 0.0), np.ones(width) / width, mode="same")
+        # Only where the whole window is wet (a probe is NaN before the water reaches it).
+        whole_window = np.convolve(finite.astype(float), np.ones(width), mode="same") >= width - 0.5
+        late = (t >= t[len(t) // 2]) & finite
+        inner = late & whole_window & (np.arange(len(t)) >= width) & (np.arange(len(t)) < len(t) - width)
         noise = math.sqrt(float(np.mean((p[inner] - smooth[inner]) ** 2)))
         print(f"| {label} | {header[args.column]} | {np.mean(p[late]):.1f} | {noise:.1f} |")
     ax.set_xlabel("t (s)")
