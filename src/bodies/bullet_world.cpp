@@ -36,6 +36,20 @@ struct BulletWorld::Impl {
   double margin = 0.0;
   double offset = 0.0;
 
+  // A body to this pose and these velocities, its pending loads cleared.
+  void place(int index, const btTransform& t, const btVector3& linear, const btVector3& angular, double unwrapped) {
+    btRigidBody& b = *bodies[static_cast<std::size_t>(index)];
+    b.setWorldTransform(t);
+    b.setInterpolationWorldTransform(t);
+    b.getMotionState()->setWorldTransform(t);
+    b.setLinearVelocity(linear);
+    b.setAngularVelocity(angular);
+    b.setInterpolationLinearVelocity(linear);
+    b.setInterpolationAngularVelocity(angular);
+    b.clearForces();
+    angle[static_cast<std::size_t>(index)] = unwrapped;
+  }
+
   ~Impl() {
     // The world refers to its objects: take them out before they are destroyed.
     for (auto& b : bodies) world.removeRigidBody(b.get());
@@ -149,32 +163,14 @@ std::vector<double> BulletWorld::raw_state(int body) const {
 }
 
 void BulletWorld::set_raw_state(int body, std::span<const double> raw) {
-  btRigidBody& b = *impl_->bodies[static_cast<std::size_t>(body)];
-  btMatrix3x3 basis(raw[3], raw[4], raw[5], raw[6], raw[7], raw[8], raw[9], raw[10], raw[11]);
-  const btTransform t(basis, btVector3(raw[0], raw[1], raw[2]));
-  b.setWorldTransform(t);
-  b.setInterpolationWorldTransform(t);
-  b.getMotionState()->setWorldTransform(t);
-  b.setLinearVelocity(btVector3(raw[12], raw[13], raw[14]));
-  b.setAngularVelocity(btVector3(raw[15], raw[16], raw[17]));
-  b.setInterpolationLinearVelocity(b.getLinearVelocity());
-  b.setInterpolationAngularVelocity(b.getAngularVelocity());
-  b.clearForces();
-  impl_->angle[static_cast<std::size_t>(body)] = raw[18];
+  const btMatrix3x3 basis(raw[3], raw[4], raw[5], raw[6], raw[7], raw[8], raw[9], raw[10], raw[11]);
+  impl_->place(body, btTransform(basis, btVector3(raw[0], raw[1], raw[2])), btVector3(raw[12], raw[13], raw[14]),
+        btVector3(raw[15], raw[16], raw[17]), raw[18]);
 }
 
 void BulletWorld::set_state(int body, const BodyState& s) {
-  btRigidBody& b = *impl_->bodies[static_cast<std::size_t>(body)];
-  const btTransform t = pose(s);
-  b.setWorldTransform(t);
-  b.setInterpolationWorldTransform(t);
-  b.getMotionState()->setWorldTransform(t);
-  b.setLinearVelocity(btVector3(s.velocity.x(), s.velocity.y(), 0.0));
-  b.setAngularVelocity(btVector3(0.0, 0.0, s.angular_velocity));
-  b.setInterpolationLinearVelocity(b.getLinearVelocity());
-  b.setInterpolationAngularVelocity(b.getAngularVelocity());
-  b.clearForces();
-  impl_->angle[static_cast<std::size_t>(body)] = s.angle;
+  impl_->place(body, pose(s), btVector3(s.velocity.x(), s.velocity.y(), 0.0), btVector3(0.0, 0.0, s.angular_velocity),
+        s.angle);
 }
 
 std::vector<WallSlab> tank_slabs(const Vec<2>& lo, const Vec<2>& hi, double T) {
