@@ -70,8 +70,8 @@ std::variant<boundaries::OpenSpace<Dim>, boundaries::PeriodicSpace<Dim>> make_sp
 }  // namespace
 
 template <int Dim>
-auto make_diffusion(const Settings<Dim>& s) {
-  using Diffusion = std::variant<fluid::NoDensityDiffusion, fluid::MolteniColagrossiDiffusion, fluid::FourtakasDiffusion>;
+fluid::AnyDensityDiffusion make_diffusion(const Settings<Dim>& s) {
+  using Diffusion = fluid::AnyDensityDiffusion;
   if (s.density_diffusion <= 0.0) return Diffusion(fluid::NoDensityDiffusion{});
   const double h = s.smoothing_length();
   const fluid::MolteniColagrossiDiffusion plain{s.density_diffusion * h * s.sound_speed, 0.01 * h * h};

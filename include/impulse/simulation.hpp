@@ -12,6 +12,7 @@
 #include "impulse/bodies/body.hpp"
 #include "impulse/bodies/bullet_world.hpp"
 #include "impulse/boundaries/periodic.hpp"
+#include "impulse/fluid/density_diffusion.hpp"
 #include "impulse/fluid/density_filter.hpp"
 #include "impulse/fluid/eos_tait.hpp"
 #include "impulse/fluid/viscosity.hpp"
@@ -72,8 +73,7 @@ class Simulation {
   using Integrator = std::variant<integrators::PredictorCorrector, integrators::Verlet<Dim>>;
   using Correction = std::variant<fluid::NoCorrection, fluid::CorrectViscous, fluid::CorrectAll>;
   using Space = std::variant<boundaries::OpenSpace<Dim>, boundaries::PeriodicSpace<Dim>>;
-  using Diffusion =
-      std::variant<fluid::NoDensityDiffusion, fluid::MolteniColagrossiDiffusion, fluid::FourtakasDiffusion>;
+  using Diffusion = fluid::AnyDensityDiffusion;
 
   void create_particles();
   void refresh_neighbours();

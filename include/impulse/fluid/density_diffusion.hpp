@@ -6,6 +6,7 @@
 // the continuity equation accumulates (and that the pressure turns into noise) in place of,
 // or beside, the Shepard filter. delta = 0.1 is the usual value.
 #include <array>
+#include <variant>
 
 #include "impulse/vector.hpp"
 
@@ -59,5 +60,7 @@ struct FourtakasDiffusion {
     return plain.rate<Dim>(r_ab, r2, grad_w, rho_a, rho_b - hydrostatic, volume_b);
   }
 };
+
+using AnyDensityDiffusion = std::variant<NoDensityDiffusion, MolteniColagrossiDiffusion, FourtakasDiffusion>;
 
 }  // namespace impulse::fluid
