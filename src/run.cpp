@@ -94,7 +94,12 @@ class OutputSeries {
     }
   }
 
-  // Measurements at their own times (free surface, vorticity grid); called after every step.
+  // Does the scene ask for measurements at their own times?
+  bool measures() const {
+    return settings_.free_surface || settings_.vorticity_grid || settings_.pressure_probes;
+  }
+
+  // Measurements at their own times (free surface, vorticity grid, probes); called after every step.
   void measure(Simulation<2>& sim) {
     const double t = sim.time();
     const bool profile = profile_times_.due(t), gauge = gauge_times_.due(t), grid = grid_times_.due(t);
@@ -267,7 +272,7 @@ RunSummary run(Simulation<2>& sim, const RunOptions& options, std::ostream& log)
   };
   if (!restarted) {
     write_frame();
-    if (series) series->measure(sim);
+    if (series && series->measures()) series->measure(sim);
   }
   double next_output = next_on_grid(settings.output.interval, sim.time());
   double next_checkpoint = options.checkpoint_every > 0.0 ? next_on_grid(options.checkpoint_every, sim.time()) : 0.0;
@@ -282,7 +287,7 @@ RunSummary run(Simulation<2>& sim, const RunOptions& options, std::ostream& log)
         write_frame();
         while (next_output <= sim.time()) next_output += settings.output.interval;
       }
-      if (series) sim.timers().time("measurements", [&] { series->measure(sim); });
+      if (series && series->measures()) sim.timers().time("measurements", [&] { series->measure(sim); });
       if (options.checkpoint_every > 0.0 && sim.time() >= next_checkpoint - 1e-12 * settings.end_time) {
         save_checkpoint();
         while (next_checkpoint <= sim.time()) next_checkpoint += options.checkpoint_every;
