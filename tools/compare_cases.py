@@ -73,6 +73,16 @@ def markdown(header, rows):
     return "\n".join(lines)
 
 
+def label_axes(ax, xlabel, ylabel, xlim=None):
+    """Axis labels, an x range, a light grid and the legend: the look of every line plot here."""
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    if xlim:
+        ax.set_xlim(*xlim)
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize=8)
+
+
 def save(fig, out, name):
     path = os.path.join(out, name)
     fig.tight_layout()
@@ -120,12 +130,8 @@ def compare_cylinder(runs, out):
         bem_worst = np.max(np.abs(at_bem[inside] - bem["penetration_m"][inside])) / DIAMETER
         summary.append(f"- {label}: impact at t = {t0:.5f} s of the run; largest |run − experiment| = "
                        f"{worst:.3f} D; largest |run − BEM| = {bem_worst:.3f} D (over {after[-1]:.3f} s after impact)")
-    ax.set_xlabel("time after impact (s)")
-    ax.set_ylabel("penetration depth (m)")
     ax.set_title("Half-buoyant cylinder water entry, D = 0.11 m")
-    ax.set_xlim(-0.005, 0.15)
-    ax.grid(True, alpha=0.3)
-    ax.legend(fontsize=8)
+    label_axes(ax, "time after impact (s)", "penetration depth (m)", (-0.005, 0.15))
     plot = save(fig, out, "cylinder.png")
     rows = []
     for k, t in enumerate(experiment["t_after_impact_s"]):
@@ -216,16 +222,8 @@ def compare_scott_russell(runs, out):
         face = np.argmin(np.abs(p["x_m"] - (BOX_FACE + 0.0075)))
         rows285.append([label, f"{t285:.3f}", f"{crest_height:.4f} (x = {crest_x:.3f} m)",
                         f"{p['highest_particle_y_m'][face]:.4f} (x = {p['x_m'][face]:.4f} m)"])
-    ax_y.set_xlabel("t (s)")
-    ax_y.set_ylabel("box bottom above the floor Y (m)")
-    ax_y.set_xlim(0, 0.6)
-    ax_y.grid(True, alpha=0.3)
-    ax_y.legend(fontsize=8)
-    ax_p.set_xlabel("x (m)")
-    ax_p.set_ylabel("surface elevation η (m)")
-    ax_p.set_xlim(0.3, 2.0)
-    ax_p.grid(True, alpha=0.3)
-    ax_p.legend(fontsize=8)
+    label_axes(ax_y, "t (s)", "box bottom above the floor Y (m)", (0, 0.6))
+    label_axes(ax_p, "x (m)", "surface elevation η (m)", (0.3, 2.0))
     plot = save(fig, out, "scott_russell.png")
     experiment = [r for r in table2 if r["method"].startswith("experiment")][0]
     paper = [r for r in table2 if r["method"] == "present_corrected_WCSPH" and r["c0_mps"] == 16][0]
@@ -266,15 +264,8 @@ def compare_wedge(runs, out):
                      f"{np.nanmin(y) - low:+.4f}"])
     ax_p.axhline(high, color="k", lw=0.8, ls="--", label=f"paper: highest {high} m, lowest {low} m")
     ax_p.axhline(low, color="k", lw=0.8, ls="--")
-    ax_s.set_xlabel("t (s)")
-    ax_s.set_ylabel("m, m/s")
-    ax_s.set_xlim(0, 1.2)
-    ax_s.grid(True, alpha=0.3)
-    ax_s.legend(fontsize=8)
-    ax_p.set_xlabel("x (m)")
-    ax_p.set_ylabel("surface above the floor (m)")
-    ax_p.grid(True, alpha=0.3)
-    ax_p.legend(fontsize=8)
+    label_axes(ax_s, "t (s)", "m, m/s", (0, 1.2))
+    label_axes(ax_p, "x (m)", "surface above the floor (m)")
     plot = save(fig, out, "wedge.png")
     text = markdown(["run", "t (s)", "vertical travel (m)", "eq. (16) (m)", "vertical speed (m/s)",
                      "eq. (16) (m/s)"], lines)
