@@ -36,6 +36,7 @@ add_library(impulse
   src/errors.cpp
   src/simulation.cpp
   src/checkpoint.cpp
+  src/pipeline.cpp
   src/scene/json_reader.cpp
   src/scene/load_scene.cpp
   src/scene/geometry.cpp

@@ -1,5 +1,6 @@
 #include "impulse/run.hpp"
 
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -318,7 +319,27 @@ RunSummary run(Simulation<2>& sim, const RunOptions& options, std::ostream& log)
   summary.particle_steps_per_second = summary.wall_seconds > 0 ? particle_steps / summary.wall_seconds : 0.0;
   summary.particle_force_evaluations_per_second =
       summary.wall_seconds > 0 ? particle_evaluations / summary.wall_seconds : 0.0;
+  rusage usage{};
+  if (getrusage(RUSAGE_SELF, &usage) == 0) summary.peak_resident_bytes = 1024.0 * static_cast<double>(usage.ru_maxrss);
   return summary;
+}
+
+std::vector<PipelinePass> output_pipeline(const OutputSettings& output) {
+  std::vector<PipelinePass> out;
+  std::ostringstream frames;
+  frames << "every " << output.interval << " s of simulated time";
+  out.push_back({"output", frames.str()});
+  if (output.free_surface || output.vorticity_grid || output.pressure_probes) {
+    std::string what;
+    for (const auto& [asked, name] : {std::pair{output.free_surface.has_value(), "free surface"},
+                                      std::pair{output.vorticity_grid.has_value(), "vorticity grid"},
+                                      std::pair{output.pressure_probes.has_value(), "pressure probes"}})
+      if (asked) what += (what.empty() ? "" : ", ") + std::string(name);
+    out.push_back({"measurements", what});
+  }
+  if (output.vorticity || output.vorticity_grid)
+    out.push_back({pass::vorticity, output.vorticity ? "at output times (a particle field)" : "at the grid's times"});
+  return out;
 }
 
 void print_report(const RunSummary& s, const PassTimers& timers, std::ostream& out) {
@@ -329,7 +350,13 @@ void print_report(const RunSummary& s, const PassTimers& timers, std::ostream& o
                 s.simulated_time, s.wall_seconds, static_cast<long long>(s.steps),
                 static_cast<long long>(s.rate_evaluations), s.particles, s.particle_steps_per_second,
                 s.particle_force_evaluations_per_second);
-  out << line << "time per pass:\n";
+  out << line;
+  if (s.peak_resident_bytes > 0 && s.particles > 0) {
+    std::snprintf(line, sizeof line, "memory: peak resident %.1f MiB (the whole process), %.0f bytes per particle\n",
+                  s.peak_resident_bytes / 1048576.0, s.peak_resident_bytes / static_cast<double>(s.particles));
+    out << line;
+  }
+  out << "time per pass:\n";
   for (const auto& [name, seconds] : timers.passes()) {
     std::snprintf(line, sizeof line, "  %-24s %9.3f s  %5.1f %%\n", name.c_str(), seconds,
                   s.wall_seconds > 0 ? 100.0 * seconds / s.wall_seconds : 0.0);

@@ -215,7 +215,7 @@ double Simulation<Dim>::initial_time_step_estimate() const {
 // One time step.
 template <int Dim>
 void Simulation<Dim>::step() {
-  timers_.time("neighbours", [&] { refresh_neighbours(); });
+  timers_.time(pass::neighbours, [&] { refresh_neighbours(); });
   step_start_.save(particles_);
   for (auto& body : bodies_) body.start = body.state;
   compute_rates();  // rates at t^n (and the fluid's load on the bodies)
@@ -228,15 +228,15 @@ void Simulation<Dim>::step() {
   last_dt_ = dt;
   ++steps_;
   for (auto& body : bodies_) bodies::apply_stop_condition(body, time_);
-  timers_.time("density filter", [&] { filter_density_if_due(); });
-  if (settings_.particle_shifting > 0.0) timers_.time("particle shifting", [&] { shift_particles(dt); });
-  timers_.time("removal", [&] { remove_escaped_particles(); });
+  timers_.time(pass::density_filter, [&] { filter_density_if_due(); });
+  if (settings_.particle_shifting > 0.0) timers_.time(pass::particle_shifting, [&] { shift_particles(dt); });
+  timers_.time(pass::removal, [&] { remove_escaped_particles(); });
 }
 
 template <int Dim>
 void Simulation<Dim>::advance_predictor_corrector(double dt) {
   using integrators::PredictorCorrector;
-  timers_.time("integration", [&] {
+  timers_.time(pass::integration, [&] {
     PredictorCorrector::predict<Dim>(step_start_, particles_.kind, density_rate_, acceleration_, dt,
                                      particles_.position, particles_.velocity, particles_.density);
     boundaries::clamp_wall_density(particles_.kind, eos_.reference_density, particles_.density);
@@ -244,7 +244,7 @@ void Simulation<Dim>::advance_predictor_corrector(double dt) {
   });
   move_bodies(0.5 * dt, BodyStage::predictor);
   compute_rates();  // rates at t^{n+1/2}
-  timers_.time("integration", [&] {
+  timers_.time(pass::integration, [&] {
     PredictorCorrector::correct<Dim>(step_start_, particles_.kind, density_rate_, acceleration_, dt,
                                      particles_.position, particles_.velocity, particles_.density);
     boundaries::clamp_wall_density(particles_.kind, eos_.reference_density, particles_.density);
@@ -255,7 +255,7 @@ void Simulation<Dim>::advance_predictor_corrector(double dt) {
 
 template <int Dim>
 void Simulation<Dim>::advance_verlet(integrators::Verlet<Dim>& verlet, double dt) {
-  timers_.time("integration", [&] {
+  timers_.time(pass::integration, [&] {
     verlet.advance(step_start_, particles_.kind, density_rate_, acceleration_, dt, particles_.position,
                    particles_.velocity, particles_.density);
     boundaries::clamp_wall_density(particles_.kind, eos_.reference_density, particles_.density);
@@ -272,7 +272,7 @@ void Simulation<Dim>::advance_verlet(integrators::Verlet<Dim>& verlet, double dt
 template <int Dim>
 void Simulation<Dim>::move_bodies(double dt, BodyStage stage) {
   if (bodies_.empty()) return;
-  timers_.time("bodies", [&] {
+  timers_.time(pass::bodies, [&] {
     for (auto& body : bodies_) {
       if (!body.coupled())
         body.state = bodies::prescribed_state(body, time_, dt);
@@ -343,35 +343,18 @@ void Simulation<Dim>::compute_rates() {
   density_rate_.resize(n);
   acceleration_.resize(n);
   viscous_signal_.resize(n);
-  timers_.time("equation of state", [&] {
+  timers_.time(pass::equation_of_state, [&] {
     fluid::apply_equation_of_state(eos_, particles_.density, particles_.pressure, particles_.sound_speed);
   });
-  const bool corrected = !std::holds_alternative<fluid::NoCorrection>(correction_);
+  const RatePasses passes = rate_passes();
   const std::span<const Vec<Dim>> viscous_velocity = velocity_seen_by_viscosity();
-  // The stress tau/rho: the SPS part beside a Lo & Shao laminar term, or all of the viscous
-  // stress in the stress form.
   const auto* sps = std::get_if<fluid::LaminarSpsViscosity>(&viscosity_);
   const auto* stress = std::get_if<fluid::StressViscosity>(&viscosity_);
-  // The paper's corrected Lo & Shao model computes L_a inside its own pair pass (below); an
-  // artificial viscosity with every gradient corrected needs them first.
-  const auto* lo_shao = std::get_if<fluid::LaminarViscosity>(&viscosity_);
-  if (corrected && !sps && !stress && !lo_shao)
-    timers_.time("Bonet-Lok matrices", [&] { compute_correction_matrices(); });
-  if (sps || stress) {
-    timers_.time(corrected ? "Bonet-Lok + viscous stress" : "viscous stress", [&] {
-      velocity_gradient_.resize(n);
+  if (passes.matrices_first) timers_.time(pass::correction_matrices, [&] { compute_correction_matrices(); });
+  if (passes.viscous_stress) {
+    timers_.time(passes.corrected ? pass::corrected_viscous_stress : pass::viscous_stress, [&] {
+      correction_fallbacks_ = compute_velocity_gradient(viscous_velocity, passes.corrected);
       sps_stress_.resize(n);
-      if (corrected) correction_matrices_.resize(n);
-      std::visit([&](const auto& kernel, const auto& space) {
-        if (corrected)
-          correction_fallbacks_ = fluid::corrected_velocity_gradient<Dim>(
-              kernel, space, neighbours_, particles_.position, viscous_velocity, particles_.mass, particles_.density,
-              particles_.kind, settings_.correction_min_reciprocal_condition, correction_matrices_,
-              velocity_gradient_);
-        else
-          fluid::velocity_gradient<Dim>(kernel, space, neighbours_, particles_.position, viscous_velocity,
-                                        particles_.mass, particles_.density, particles_.kind, {}, velocity_gradient_);
-      }, kernel_, space_);
       if (sps) fluid::viscous_stress<Dim>(0.0, sps->sps, particles_.kind, velocity_gradient_, sps_stress_);
       if (stress)
         fluid::viscous_stress<Dim>(stress->kinematic_viscosity, stress->sps, particles_.kind, velocity_gradient_,
@@ -383,19 +366,20 @@ void Simulation<Dim>::compute_rates() {
   in.correction = correction_matrices_;
   in.sps_stress = sps_stress_;
   const fluid::RatesOutput<Dim> out{density_rate_, acceleration_, viscous_signal_};
-  if (corrected && lo_shao) {
+  if (passes.fused_lo_shao) {
+    const auto& lo_shao = std::get<fluid::LaminarViscosity>(viscosity_);
     correction_matrices_.resize(n);
-    timers_.time("density rate + forces (with Bonet-Lok)", [&] {
+    timers_.time(pass::corrected_rates, [&] {
       std::visit([&](const auto& kernel, const auto& correction, const auto& space, const auto& diffusion) {
         using Correction = std::decay_t<decltype(correction)>;
         if constexpr (Correction::viscous)
           correction_fallbacks_ = fluid::lo_shao_corrected_rates<Dim, Correction>(
-              kernel, *lo_shao, space, neighbours_, in, settings_.gravity,
+              kernel, lo_shao, space, neighbours_, in, settings_.gravity,
               settings_.correction_min_reciprocal_condition, correction_matrices_, out, diffusion);
       }, kernel_, correction_, space_, diffusion_);
     });
   } else {
-    timers_.time("density rate + forces", [&] {
+    timers_.time(pass::rates, [&] {
       std::visit([&](const auto& kernel, const auto& viscosity, const auto& correction, const auto& space,
                      const auto& diffusion) {
         using Correction = std::decay_t<decltype(correction)>;
@@ -404,9 +388,9 @@ void Simulation<Dim>::compute_rates() {
       }, kernel_, viscosity_, correction_, space_, diffusion_);
     });
   }
-  if (settings_.body_force[0]) timers_.time("body force", [&] { add_body_force(); });
+  if (settings_.body_force[0]) timers_.time(pass::body_force, [&] { add_body_force(); });
   if (!bodies_.empty())
-    timers_.time("bodies", [&] {
+    timers_.time(pass::bodies, [&] {
       bodies::sum_fluid_loads(particles_.id, particles_.kind, particles_.position, particles_.mass, acceleration_,
                               bodies_);
     });
@@ -430,7 +414,7 @@ template <int Dim>
 std::span<const Vec<Dim>> Simulation<Dim>::velocity_seen_by_viscosity() {
   if (!settings_.mirrored_wall_velocity) return particles_.velocity;
   viscous_velocity_.resize(particles_.size());
-  timers_.time("wall velocity", [&] {
+  timers_.time(pass::wall_velocity, [&] {
     std::visit([&](const auto& kernel, const auto& space) {
       boundaries::mirrored_wall_velocity<Dim>(kernel, space, neighbours_, particles_.position, particles_.velocity,
                                               particles_.kind, viscous_velocity_);
@@ -452,23 +436,31 @@ void Simulation<Dim>::compute_correction_matrices() {
 template <int Dim>
 std::vector<double> Simulation<Dim>::vorticity() {
   static_assert(Dim == 2, "vorticity output is 2D (a scalar) so far");
-  refresh_neighbours();  // the list may be stale after the last step's motion
-  const bool corrected = !std::holds_alternative<fluid::NoCorrection>(correction_);
+  return timers_.time(pass::vorticity, [&] {
+    refresh_neighbours();  // the list may be stale after the last step's motion
+    compute_velocity_gradient(particles_.velocity, !std::holds_alternative<fluid::NoCorrection>(correction_));
+    std::vector<double> omega(particles_.size());
+    fluid::vorticity_2d(velocity_gradient_, omega);
+    return omega;
+  });
+}
+
+// The (corrected) velocity gradient of every particle into velocity_gradient_; returns the
+// correction's fallbacks (0 uncorrected).
+template <int Dim>
+std::int64_t Simulation<Dim>::compute_velocity_gradient(std::span<const Vec<Dim>> velocity, bool corrected) {
   velocity_gradient_.resize(particles_.size());
   if (corrected) correction_matrices_.resize(particles_.size());
-  std::visit([&](const auto& kernel, const auto& space) {
+  return std::visit([&](const auto& kernel, const auto& space) -> std::int64_t {
     if (corrected)
-      fluid::corrected_velocity_gradient<Dim>(kernel, space, neighbours_, particles_.position, particles_.velocity,
-                                              particles_.mass, particles_.density, particles_.kind,
-                                              settings_.correction_min_reciprocal_condition, correction_matrices_,
-                                              velocity_gradient_);
-    else
-      fluid::velocity_gradient<Dim>(kernel, space, neighbours_, particles_.position, particles_.velocity,
-                                    particles_.mass, particles_.density, particles_.kind, {}, velocity_gradient_);
+      return fluid::corrected_velocity_gradient<Dim>(kernel, space, neighbours_, particles_.position, velocity,
+                                                     particles_.mass, particles_.density, particles_.kind,
+                                                     settings_.correction_min_reciprocal_condition,
+                                                     correction_matrices_, velocity_gradient_);
+    fluid::velocity_gradient<Dim>(kernel, space, neighbours_, particles_.position, velocity, particles_.mass,
+                                  particles_.density, particles_.kind, {}, velocity_gradient_);
+    return 0;
   }, kernel_, space_);
-  std::vector<double> omega(particles_.size());
-  fluid::vorticity_2d(velocity_gradient_, omega);
-  return omega;
 }
 
 template <int Dim>

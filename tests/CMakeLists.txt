@@ -36,6 +36,17 @@ set_tests_properties(cli_bad_override_message PROPERTIES LABELS unit
 add_test(NAME cli_check COMMAND impulse_cli check ${PROJECT_SOURCE_DIR}/scenes/dam_break_2d.json)
 set_tests_properties(cli_check PROPERTIES LABELS unit
   PASS_REGULAR_EXPRESSION "particles +3200 fluid, 1908 wall, 5108 total")
+# --print-pipeline: the artificial-viscosity dam break compiles one pair pass and no correction,
+# stress, Bullet or vorticity pass; the corrected laminar + SPS variant of a coupled scene has them.
+add_test(NAME cli_pipeline_artificial COMMAND impulse_cli run ${PROJECT_SOURCE_DIR}/scenes/dam_break_2d.json
+  --print-pipeline --max-steps 0 --quiet --out ${CMAKE_CURRENT_BINARY_DIR}/cli_pipeline)
+set_tests_properties(cli_pipeline_artificial PROPERTIES LABELS unit
+  PASS_REGULAR_EXPRESSION "density rate \\+ forces +wendland_c2, artificial, uncorrected, open space, delta-SPH \\(Fourtakas\\)"
+  FAIL_REGULAR_EXPRESSION "Bonet-Lok|stress|Bullet|vorticity  ")
+add_test(NAME cli_pipeline_corrected COMMAND impulse_cli check ${PROJECT_SOURCE_DIR}/scenes/scott_russell_coupled_2d.json
+  --set "/viscosity={\"model\": \"laminar_sps\", \"correction\": \"bonet_lok\"}")
+set_tests_properties(cli_pipeline_corrected PROPERTIES LABELS unit
+  PASS_REGULAR_EXPRESSION "Bonet-Lok \\+ viscous stress .*laminar \\(Lo & Shao\\) \\+ SPS, Bonet-Lok in the viscous term.*1 coupled \\(one Bullet world\\).*vorticity ")
 
 impulse_test(dam_break_test validation validation/dam_break_test.cpp)
 impulse_test(still_water_test validation validation/still_water_test.cpp)

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <ostream>
 #include <string>
+#include <vector>
 
 #include "impulse/simulation.hpp"
 
@@ -32,6 +33,7 @@ struct RunSummary {
   std::string output_directory;
   bool interrupted = false;         // stopped on request before the end time
   std::string checkpoint_file;      // the last checkpoint written, if any
+  double peak_resident_bytes = 0.0; // the process's peak resident memory (getrusage), bytes
 };
 
 // Runs until the end time (or max_steps, or a stop request). A SimulationError is rethrown after
@@ -39,6 +41,10 @@ struct RunSummary {
 // A run restarted from a checkpoint resumes the output files: each keeps its rows and frames up
 // to the checkpoint's time and continues from there.
 RunSummary run(Simulation<2>& simulation, const RunOptions& options, std::ostream& log);
+
+// The passes the run adds to the step's (Simulation::pipeline): frames at output times, the
+// measurements a scene asks for, and the vorticity only when a field or the grid needs it.
+std::vector<PipelinePass> output_pipeline(const OutputSettings& output);
 
 // The end-of-run report: wall time, steps, throughput, time per pass.
 void print_report(const RunSummary& summary, const PassTimers& timers, std::ostream& out);

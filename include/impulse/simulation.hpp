@@ -26,6 +26,31 @@
 
 namespace impulse {
 
+// The names of the step's passes: the timers report under them and pipeline() lists them.
+namespace pass {
+inline constexpr const char* neighbours = "neighbours";
+inline constexpr const char* equation_of_state = "equation of state";
+inline constexpr const char* wall_velocity = "wall velocity";
+inline constexpr const char* correction_matrices = "Bonet-Lok matrices";
+inline constexpr const char* viscous_stress = "viscous stress";
+inline constexpr const char* corrected_viscous_stress = "Bonet-Lok + viscous stress";
+inline constexpr const char* rates = "density rate + forces";
+inline constexpr const char* corrected_rates = "density rate + forces (with Bonet-Lok)";
+inline constexpr const char* body_force = "body force";
+inline constexpr const char* bodies = "bodies";
+inline constexpr const char* integration = "integration";
+inline constexpr const char* density_filter = "density filter";
+inline constexpr const char* particle_shifting = "particle shifting";
+inline constexpr const char* removal = "removal";
+inline constexpr const char* vorticity = "vorticity";  // on demand, for output
+}  // namespace pass
+
+// One pass of the step as the scene compiled it: its name and the variant chosen at load.
+struct PipelinePass {
+  std::string name;
+  std::string variant;
+};
+
 template <int Dim>
 class Simulation {
  public:
@@ -58,6 +83,10 @@ class Simulation {
   // deeper than the first row of its boundary particles, dp/2; 0 in a sound run.
   std::size_t fluid_inside_bodies() const;
   std::size_t fluid_inside_walls() const;
+  // The passes step() runs, in order, each with the compiled variant the scene selected
+  // (src/pipeline.cpp); the timers report under the same names.
+  std::vector<PipelinePass> pipeline() const;
+  bool has_bullet_world() const { return bullet_ != nullptr; }
   // Vorticity of every particle now (zero for walls), s^-1; computed on demand, for output.
   std::vector<double> vorticity();
 
@@ -75,10 +104,20 @@ class Simulation {
   using Space = std::variant<boundaries::OpenSpace<Dim>, boundaries::PeriodicSpace<Dim>>;
   using Diffusion = fluid::AnyDensityDiffusion;
 
+  // Which passes the rate evaluation runs before and as its pair pass (from the scene's options).
+  struct RatePasses {
+    bool corrected;            // a Bonet-Lok correction is on
+    bool matrices_first;       // L_a in a pass of its own (artificial viscosity, every gradient corrected)
+    bool viscous_stress;       // velocity gradient and tau/rho before the pair pass (SPS, stress form)
+    bool fused_lo_shao;        // the paper's corrected Lo & Shao term sums L_a inside the pair pass
+  };
+  RatePasses rate_passes() const;
+
   void create_particles();
   void refresh_neighbours();
   void compute_rates();
   void compute_correction_matrices();
+  std::int64_t compute_velocity_gradient(std::span<const Vec<Dim>> velocity, bool corrected);
   void add_body_force();
   std::span<const Vec<Dim>> velocity_seen_by_viscosity();
   double next_time_step() const;

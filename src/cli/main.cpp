@@ -59,6 +59,16 @@ void print_check(const impulse::Simulation<2>& sim) {
   std::printf("memory       about %.1f MiB\n", bytes_per_particle * static_cast<double>(p.size()) / 1048576.0);
 }
 
+// The passes the run will execute, with the variant the scene compiled into each.
+void print_pipeline(const impulse::Simulation<2>& sim) {
+  std::printf("pipeline     (per step, in order; then at output times)\n");
+  auto print = [](const std::vector<impulse::PipelinePass>& passes) {
+    for (const auto& p : passes) std::printf("  %-38s %s\n", p.name.c_str(), p.variant.c_str());
+  };
+  print(sim.pipeline());
+  print(impulse::output_pipeline(sim.settings().output));
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -80,6 +90,8 @@ int main(int argc, char** argv) {
   run->add_option("--threads", threads, "OpenMP threads (default: all cores)")->check(CLI::PositiveNumber);
   run->add_option("--max-steps", max_steps, "stop after this many steps (for benchmarks)");
   run->add_flag("--quiet", quiet, "no progress line");
+  bool show_pipeline = false;
+  run->add_flag("--print-pipeline", show_pipeline, "print the passes of the step (as impulse check does) and run");
   run->add_option("--checkpoint-every", checkpoint_every,
                   "write <out>/checkpoint.bin every this many seconds of simulated time")
       ->check(CLI::PositiveNumber);
@@ -96,8 +108,10 @@ int main(int argc, char** argv) {
     impulse::Simulation<2> sim(settings);
     if (check->parsed()) {
       print_check(sim);
+      print_pipeline(sim);
       return 0;
     }
+    if (show_pipeline) print_pipeline(sim);
     impulse::RunOptions options;
     options.output_directory = output_directory;
     options.quiet = quiet;

@@ -61,9 +61,9 @@ TEST(FluidSampler, InterpolatesALinearFieldInTheInterior) {
   // Where the lattice is symmetric about the point (midway between particles) Shepard's sum is exact;
   // elsewhere it is first-order consistent only: the error is a small fraction of |grad f| dp.
   const double gradient_times_spacing = std::sqrt(13.0) * dp;
-  for (const Vec<2> x : {Vec<2>(0.5, 0.5), Vec<2>(1.0, 0.3)})
+  for (const Vec<2>& x : {Vec<2>(0.5, 0.5), Vec<2>(1.0, 0.3)})
     EXPECT_NEAR(sampler.interpolate(x, field, 0.5), 3.0 * x.x() - 2.0 * x.y() + 1.0, 1e-12);
-  for (const Vec<2> x : {Vec<2>(1.2345, 0.321), Vec<2>(0.777, 0.6)})
+  for (const Vec<2>& x : {Vec<2>(1.2345, 0.321), Vec<2>(0.777, 0.6)})
     EXPECT_NEAR(sampler.interpolate(x, field, 0.5), 3.0 * x.x() - 2.0 * x.y() + 1.0, 5e-3 * gradient_times_spacing);
   EXPECT_EQ(sampler.interpolate({1.0, 1.5}, field, 0.5), 0.0);  // outside the fluid
 }

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <set>
 #include <sstream>
 
 #include "impulse/run.hpp"
@@ -30,6 +31,31 @@ TEST_P(ShippedScene, RunsAFewSteps) {
   EXPECT_EQ(sim.fluid_inside_walls(), 0u);
   if (const auto& surface = sim.settings().output.free_surface; surface && !surface->gauges.empty()) {
     EXPECT_TRUE(fs::exists(options.output_directory + "/surface_gauges.csv"));  // its first row is at t = 0
+  }
+  // What ran is what the scene compiled into (Simulation::pipeline and the run's output passes):
+  // every listed step pass ran, and nothing else did.
+  std::set<std::string> listed, ran;
+  for (const auto& p : sim.pipeline()) listed.insert(p.name);
+  for (const auto& p : output_pipeline(sim.settings().output)) listed.insert(p.name);
+  for (const auto& [name, seconds] : sim.timers().passes()) ran.insert(name);
+  for (const auto& name : ran) EXPECT_TRUE(listed.count(name)) << name << " ran but is not in the pipeline";
+  for (const auto& p : sim.pipeline()) EXPECT_TRUE(ran.count(p.name)) << p.name << " is in the pipeline but never ran";
+  bool coupled = false;
+  for (const auto& body : sim.bodies()) coupled = coupled || body.coupled();
+  EXPECT_EQ(sim.has_bullet_world(), coupled) << "a Bullet world exists exactly when a body is coupled";
+  const auto& s = sim.settings();
+  if (s.viscosity == fluid::ViscosityModel::artificial && s.correction == fluid::CorrectionMode::none) {
+    for (const auto& name : ran) {
+      EXPECT_TRUE(name.find("Bonet-Lok") == std::string::npos && name.find("stress") == std::string::npos)
+          << name << " ran in a scene with artificial viscosity and no correction";
+    }
+  }
+  const auto& output = sim.settings().output;
+  if (output.vorticity) {
+    EXPECT_TRUE(ran.count(pass::vorticity)) << "the frame at t = 0 asks for the vorticity";
+  }
+  if (!output.vorticity && !output.vorticity_grid) {
+    EXPECT_FALSE(ran.count(pass::vorticity)) << "vorticity computed though no output asks for it";
   }
   for (const auto& body : sim.bodies()) {
     const std::string base = options.output_directory + "/bodies/" + body.name;

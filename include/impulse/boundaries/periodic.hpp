@@ -14,11 +14,13 @@ namespace impulse::boundaries {
 
 template <int Dim>
 struct OpenSpace {
+  static constexpr const char* name = "open space";
   Vec<Dim> displacement(const Vec<Dim>& a, const Vec<Dim>& b) const { return a - b; }
 };
 
 template <int Dim>
 struct PeriodicSpace {
+  static constexpr const char* name = "periodic space";
   Vec<Dim> lower = Vec<Dim>::Zero();   // domain corner
   Vec<Dim> length = Vec<Dim>::Ones();  // domain size
   std::array<bool, Dim> axis{};  // periodic along d?

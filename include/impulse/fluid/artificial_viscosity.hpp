@@ -8,6 +8,7 @@
 namespace impulse::fluid {
 
 struct ArtificialViscosity {
+  static constexpr const char* name = "artificial";
   double alpha;
   double smoothing_length;
 

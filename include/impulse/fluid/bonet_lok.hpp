@@ -39,12 +39,15 @@ inline double reciprocal_condition(const Mat<Dim>& M) {
 
 // Correction policies: compile-time switches of the pair pass.
 struct NoCorrection {
+  static constexpr const char* name = "uncorrected";
   static constexpr bool viscous = false, pressure = false;
 };
 struct CorrectViscous {
+  static constexpr const char* name = "Bonet-Lok in the viscous term";
   static constexpr bool viscous = true, pressure = false;
 };
 struct CorrectAll {
+  static constexpr const char* name = "Bonet-Lok in every gradient";
   static constexpr bool viscous = true, pressure = true;
 };
 

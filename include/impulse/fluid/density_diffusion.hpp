@@ -13,6 +13,7 @@
 namespace impulse::fluid {
 
 struct NoDensityDiffusion {
+  static constexpr const char* name = "no density diffusion";
   static constexpr bool enabled = false;
   template <int Dim>
   double rate(const Vec<Dim>&, double, const Vec<Dim>&, double, double, double) const {
@@ -21,6 +22,7 @@ struct NoDensityDiffusion {
 };
 
 struct MolteniColagrossiDiffusion {
+  static constexpr const char* name = "delta-SPH (Molteni & Colagrossi)";
   static constexpr bool enabled = true;
   double delta_h_c0;  // delta * h * c0, m^2/s
   double eta2;        // 0.01 h^2
@@ -40,6 +42,7 @@ struct MolteniColagrossiDiffusion {
 // so that water at rest under gravity, whose density rises with depth, is not diffused towards
 // a uniform density (the plain term does that: measured -8 % bottom pressure in still water).
 struct FourtakasDiffusion {
+  static constexpr const char* name = "delta-SPH (Fourtakas)";
   static constexpr bool enabled = true;
   MolteniColagrossiDiffusion plain;
   double reference_density;            // rho0

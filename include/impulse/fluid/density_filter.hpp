@@ -12,9 +12,11 @@
 namespace impulse::fluid {
 
 struct NoDensityFilter {
+  static constexpr const char* name = "none";
 };
 
 struct ShepardFilter {
+  static constexpr const char* name = "Shepard";
   int every = 30;  // steps
 };
 

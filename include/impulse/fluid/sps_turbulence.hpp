@@ -23,6 +23,7 @@ struct SpsConstants {
 };
 
 struct LaminarSpsViscosity {
+  static constexpr const char* name = "laminar (Lo & Shao) + SPS";
   LaminarViscosity laminar;
   SpsConstants sps;
 };
@@ -34,6 +35,7 @@ struct LaminarSpsViscosity {
 // rotation has S = 0 exactly, so it feels no viscous force and keeps its angular momentum;
 // the Lo & Shao form, which never forms S, does not have that property.
 struct StressViscosity {
+  static constexpr const char* name = "laminar (stress form) + SPS";
   double kinematic_viscosity;  // nu0, m^2/s
   SpsConstants sps;            // zero constants: laminar only
 };

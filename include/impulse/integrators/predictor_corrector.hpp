@@ -12,6 +12,7 @@
 namespace impulse::integrators {
 
 struct PredictorCorrector {
+  static constexpr const char* name = "predictor-corrector";
 
   // Half step from the start of the step with the rates there.
   template <int Dim>

@@ -15,6 +15,7 @@ namespace impulse::integrators {
 template <int Dim>
 class Verlet {
  public:
+  static constexpr const char* name = "Verlet";
 
   explicit Verlet(int euler_every = 40) : euler_every_(euler_every) {}
 

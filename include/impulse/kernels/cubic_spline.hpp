@@ -7,6 +7,7 @@ namespace impulse::kernels {
 template <int Dim>
 struct CubicSpline {
   static_assert(Dim == 2 || Dim == 3);
+  static constexpr const char* name = "cubic_spline";
 
   explicit CubicSpline(double smoothing_length)
       : h(smoothing_length),

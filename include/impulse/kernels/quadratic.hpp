@@ -8,6 +8,7 @@ namespace impulse::kernels {
 template <int Dim>
 struct Quadratic {
   static_assert(Dim == 2 || Dim == 3);
+  static constexpr const char* name = "quadratic";
 
   explicit Quadratic(double smoothing_length)
       : h(smoothing_length),

@@ -8,6 +8,7 @@ namespace impulse::kernels {
 template <int Dim>
 struct WendlandC2 {
   static_assert(Dim == 2 || Dim == 3);
+  static constexpr const char* name = "wendland_c2";
 
   explicit WendlandC2(double smoothing_length)
       : h(smoothing_length),
