@@ -1,5 +1,6 @@
 #include "impulse/simulation.hpp"
 
+#include <cstdio>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -183,6 +184,21 @@ void Simulation<Dim>::create_bullet_world() {
   for (std::size_t b = 0; b < bodies_.size(); ++b)
     if (const auto* coupled = std::get_if<bodies::Coupled>(&bodies_[b].motion))
       bodies_[b].bullet_index = bullet_->add_body(settings_.bodies[b].shape, bodies_[b].state, *coupled);
+  // A coupled body that starts inside a contact surface is thrown out by Bullet at the first
+  // step and crushes the fluid around it: refuse it with the room it needs.
+  for (std::size_t b = 0; b < bodies_.size(); ++b) {
+    if (!bodies_[b].coupled()) continue;
+    const double overlap = bullet_->deepest_overlap(bodies_[b].bullet_index);
+    if (overlap > 0.05 * dp) {
+      char what[400];
+      std::snprintf(what, sizeof what,
+                    "body \"%s\" starts %.4g m too close to a wall or another body: coupled bodies touch a spacing "
+                    "(dp = %g m) short of walls and of each other (their contact surfaces lie dp/2 out), so "
+                    "move it at least %.4g m further away",
+                    bodies_[b].name.c_str(), overlap, dp, overlap);
+      throw InputError(settings_.file, "/bodies/" + std::to_string(b), what);
+    }
+  }
 }
 
 template <int Dim>

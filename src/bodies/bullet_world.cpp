@@ -132,6 +132,26 @@ void BulletWorld::apply_load(int body, const Vec<2>& force, double torque) {
   b.applyTorque(btVector3(0.0, 0.0, torque));
 }
 
+double BulletWorld::deepest_overlap(int body) {
+  impl_->world.performDiscreteCollisionDetection();
+  const btRigidBody* target = impl_->bodies[static_cast<std::size_t>(body)].get();
+  const btVector3 free_directions = target->getLinearFactor();
+  btDispatcher& dispatcher = *impl_->world.getDispatcher();
+  double deepest = 0.0;
+  for (int m = 0; m < dispatcher.getNumManifolds(); ++m) {
+    const btPersistentManifold& manifold = *dispatcher.getManifoldByIndexInternal(m);
+    if (manifold.getBody0() != target && manifold.getBody1() != target) continue;
+    for (int p = 0; p < manifold.getNumContacts(); ++p) {
+      const btManifoldPoint& point = manifold.getContactPoint(p);
+      // Only the part along a direction the body may move in: a box on vertical rails may
+      // touch the wall it slides along.
+      const double along_free = (point.m_normalWorldOnB * free_directions).length();
+      deepest = std::max(deepest, -static_cast<double>(point.getDistance()) * along_free);
+    }
+  }
+  return deepest;
+}
+
 void BulletWorld::step(double dt) {
   impl_->world.stepSimulation(dt, 0);  // no sub-steps: exactly one step of dt; loads are cleared after it
   for (std::size_t i = 0; i < impl_->bodies.size(); ++i) {

@@ -7,6 +7,7 @@
 
 #include "impulse/bodies/body.hpp"
 #include "impulse/diagnostics/conservation.hpp"
+#include "impulse/errors.hpp"
 #include "impulse/fluid/eos_tait.hpp"
 #include "impulse/fluid/rates.hpp"
 #include "impulse/kernels/wendland_c2.hpp"
@@ -158,4 +159,35 @@ TEST(Coupling, VerticalExtentOfABody) {
   auto square = bodies::make_body(square_body(0.2, Vec<2>(0.0, 0.0), bodies::Fixed{}), 0.02, 0);
   square.state.angle = pi / 4.0;  // on its corner
   EXPECT_NEAR(square.vertical_extent(square.state).first, -0.1 * std::sqrt(2.0), 1e-15);
+}
+
+// A coupled body must start a spacing clear of walls (contact surfaces lie dp/2 out from both):
+// one sitting on the floor is refused with the room it needs; one a spacing up is accepted, and
+// so is one on vertical rails that touches the side wall it slides along.
+TEST(Coupling, BodyStartingInsideAContactSurfaceIsRefused) {
+  auto scene = [](double bottom, double left, const char* constraint) {
+    return parse_scene(nlohmann::json::parse(R"({
+      "domain": { "min": [0, 0], "max": [1, 1] },
+      "particle_spacing": 0.02,
+      "fluid_properties": { "sound_speed": 20 },
+      "gravity": [0, -9.81],
+      "time": { "end": 1 },
+      "fluid": [ { "box": { "min": [0.5, 0.0], "max": [1.0, 0.3] } } ],
+      "walls": [ { "tank": { "min": [0, 0], "max": [1, 1] } } ],
+      "bodies": [ { "name": "block", "box": { "min": [)" + std::to_string(left) + ", " + std::to_string(bottom) +
+                                             R"(], "max": [0.3, 0.4] },
+                    "motion": { "type": "coupled", "density": 800, "constraint": )" + constraint + R"( } } ],
+      "output": { "directory": "unused", "interval": 1 }
+    })"), "block.json");
+  };
+  try {
+    Simulation<2> sim(scene(0.0, 0.1, "\"none\""));
+    FAIL() << "a block on the floor was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("block.json: /bodies/0: body \"block\" starts 0.02 m too close to a wall"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_NO_THROW(Simulation<2> sim(scene(0.02, 0.1, "\"none\"")));
+  EXPECT_NO_THROW(Simulation<2> sim(scene(0.02, 0.0, "\"vertical\"")));  // on rails along the left wall
 }

@@ -33,6 +33,10 @@ class BulletWorld {
   // its index.
   int add_body(const Shape& shape, const BodyState& state, const Coupled& properties);
 
+  // How far (m) a body's collision surface reaches into a wall's or another body's now, along
+  // the directions it may move in; 0 when clear or just touching. Runs collision detection.
+  double deepest_overlap(int body);
+
   // A force (N) through the centre and a torque (N m) for the next step only.
   void apply_load(int body, const Vec<2>& force, double torque);
   // One step of dt: Bullet's semi-implicit Euler (v += dt a; x += dt v), with contacts.
