@@ -4,6 +4,7 @@ numerical settings and record, for each run, whether it completed and how well i
 
 Usage: tools/stress_stability.py [--impulse build/impulse] [--case dam_break|cylinder] [--pair NAME ...]
                                  [--out DIR]
+       tools/stress_stability.py --margins [--scene NAME ...] [--out DIR]
 
 Each PAIR is a grid over two settings, the others at the scene's values:
   cfl-c0        CFL number x speed of sound (as a multiple of the case's expected largest speed)
@@ -17,9 +18,14 @@ removed; fluid particles inside walls or bodies at any output time; the smallest
 relative to the first (a collapse shows as a tiny ratio). Writes DIR/stability.csv and one heat map
 per case and pair, DIR/stability_<case>_<pair>.png (green: clean; orange: completed with particles
 lost or leaked; red: failed; the number is the largest density deviation in %).
+
+--margins maps every shipped scene (or the named ones) one by one, at twice its particle spacing and
+to its own end time: its own settings, the CFL number doubled, and the speed of sound halved (and,
+if that fails, at three quarters). Writes DIR/margins.csv and prints a markdown table.
 """
 import argparse
 import csv
+import json
 import math
 import os
 import re
@@ -42,7 +48,11 @@ G = 9.81
 CASES = {
     "dam_break": {
         "scene": "scenes/dam_break_2d.json",
-        "coarse": ["/particle_spacing=0.0028575", "/time/end=0.5", "/output/interval=0.01"],  # past the wall impact (0.31 s)
+        # Past the wall impact (0.31 s); with the Shepard filter and 20 sqrt(g H), the scene's settings
+        # when the maps of docs/stability.md were made (the speed of sound is set by the maps anyway).
+        "coarse": ["/particle_spacing=0.0028575", "/time/end=0.5", "/output/interval=0.01",
+                   '/density_filter={"type": "shepard", "every": 30}',
+                   '/fluid_properties/sound_speed={"times_sqrt_g_depth": 20.0, "depth": 0.1143}'],
         "expected_speed": 2.0 * math.sqrt(G * 0.1143),  # the surge front, 2 sqrt(g H)
         "alpha": 0.02,
     },
@@ -110,13 +120,13 @@ def read_diagnostics(path):
     return rows
 
 
-def run_one(binary, case, overrides, workdir):
+def run_one(binary, scene, overrides, workdir):
     overrides, invalid = resolve(overrides)
     if invalid:
         return {"status": "n/a", "reason": "correction needs a laminar model"}
     out = os.path.join(workdir, "run")
-    command = [binary, "run", os.path.join(ROOT, CASES[case]["scene"]), "--out", out, "--quiet"]
-    for o in CASES[case]["coarse"] + overrides:
+    command = [binary, "run", scene, "--out", out, "--quiet"]
+    for o in overrides:
         command += ["--set", o]
     start = time.time()
     done = subprocess.run(command, capture_output=True, text=True)
@@ -144,6 +154,67 @@ def run_one(binary, case, overrides, workdir):
                            for r in rows)),
             smallest_dt_ratio=f"{min(dts) / dts[0]:.3g}" if dts else "")
     return result
+
+
+# Spacing factors other than 2: scenes whose run at twice the spacing is still long are mapped
+# coarser; the coupled wedge's start clearance from the slope and the coupled box's landing gap
+# are one spacing of their own dp, so those are mapped at it.
+MARGIN_COARSENING = {"dam_break_dualsphysics_2d": 4.0, "floating_boxes_2d": 1.5,
+                     "sliding_wedge_coupled_2d": 1.0, "scott_russell_coupled_2d": 1.0}
+
+
+def margin_variants(scene):
+    """(label, overrides) of the perturbed settings of one scene: its CFL doubled, its c0 scaled."""
+    cfl = scene["time"].get("cfl", 0.2)
+    c0 = scene["fluid_properties"]["sound_speed"]
+
+    def sound_speed(factor):
+        if isinstance(c0, dict):
+            return f"/fluid_properties/sound_speed/times_sqrt_g_depth={c0['times_sqrt_g_depth'] * factor:.6g}"
+        return f"/fluid_properties/sound_speed={c0 * factor:.6g}"
+
+    return {"own": [], "cfl x2": [f"/time/cfl={min(1.0, 2 * cfl):g}"],
+            "c0 x0.5": [sound_speed(0.5)], "c0 x0.75": [sound_speed(0.75)]}
+
+
+def run_margins(binary, names, out):
+    """Each shipped scene coarse at its own settings and perturbed; the c0 x0.75 run only if x0.5 fails."""
+    fields = ["scene", "variant", "particle_spacing", "status", "reason", "fail_time", "max_density_deviation",
+              "removed", "leaked", "smallest_dt_ratio", "wall_s"]
+    scenes = sorted(f[:-5] for f in os.listdir(os.path.join(ROOT, "scenes")) if f.endswith(".json"))
+    table_rows = []
+    with open(os.path.join(out, "margins.csv"), "w", newline="") as f, tempfile.TemporaryDirectory() as workdir:
+        writer = csv.DictWriter(f, fieldnames=fields, extrasaction="ignore")
+        writer.writeheader()
+        for name in names or scenes:
+            path = os.path.join(ROOT, "scenes", name + ".json")
+            with open(path) as g:
+                scene = json.load(g)
+            dp = scene["particle_spacing"] * MARGIN_COARSENING.get(name, 2.0)
+            base = [f"/particle_spacing={dp:.6g}"]
+            results = {}
+            for variant, overrides in margin_variants(scene).items():
+                if variant == "c0 x0.75" and results["c0 x0.5"]["status"] == "completed":
+                    continue
+                r = {"scene": name, "variant": variant, "particle_spacing": f"{dp:.6g}"}
+                r.update(run_one(binary, path, base + overrides, workdir))
+                writer.writerow(r)
+                f.flush()
+                results[variant] = r
+                print(f"{name:30s} {variant:9s}: {r['status']:9s} {r.get('reason', '')} "
+                      f"max dev {r.get('max_density_deviation', '-')}, {r.get('wall_s', '-')} s", flush=True)
+            table_rows.append((name, dp, results))
+    print("\n| scene | dp (m) | own | CFL x2 | c0 x0.5 | c0 x0.75 |\n|---|---|---|---|---|---|")
+    for name, dp, results in table_rows:
+        def cell(v):
+            r = results.get(v)
+            if r is None:
+                return ""
+            if r["status"] != "completed":
+                return f"fails {r.get('fail_time', '')} s" if r.get("fail_time") else r["status"]
+            leak = int(r.get("removed") or 0) + int(r.get("leaked") or 0)
+            return f"{100 * float(r['max_density_deviation']):.1f} %" + (" (leak)" if leak else "")
+        print(f"| {name} | {dp:.4g} | " + " | ".join(cell(v) for v in ["own", "cfl x2", "c0 x0.5", "c0 x0.75"]) + " |")
 
 
 def heat_map(rows, case, pair, out):
@@ -180,11 +251,16 @@ def main():
     parser.add_argument("--impulse", default=os.path.join(ROOT, "build", "impulse"))
     parser.add_argument("--case", choices=list(CASES), action="append")
     parser.add_argument("--pair", choices=list(PAIRS), action="append")
+    parser.add_argument("--margins", action="store_true", help="map every shipped scene's own settings")
+    parser.add_argument("--scene", action="append", help="with --margins: only this scene (name without .json)")
     parser.add_argument("--out", default="out/stability")
     args = parser.parse_args()
     if not os.access(args.impulse, os.X_OK):
         sys.exit(f"stress_stability: {args.impulse} is not an executable (build first, or pass --impulse)")
     os.makedirs(args.out, exist_ok=True)
+    if args.margins:
+        run_margins(args.impulse, args.scene, args.out)
+        return
     fields = ["case", "pair", "x", "y", "status", "reason", "fail_time", "energy_change", "max_density_deviation",
               "removed", "leaked", "smallest_dt_ratio", "wall_s"]
     table = os.path.join(args.out, "stability.csv")
@@ -198,7 +274,8 @@ def main():
                 for x, ox in values_x:
                     for y, oy in values_y:
                         r = {"case": case, "pair": pair, "x": x, "y": y}
-                        r.update(run_one(args.impulse, case, ox + oy, workdir))
+                        r.update(run_one(args.impulse, os.path.join(ROOT, CASES[case]["scene"]), CASES[case]["coarse"] + ox + oy,
+                                        workdir))
                         writer.writerow(r)
                         f.flush()
                         rows.append(r)

@@ -33,10 +33,10 @@ TEST(RunFailures, ParticlesLeavingTheDomainAreRemovedAndCounted) {
 }
 
 TEST(RunFailures, DensityOutOfBandStopsTheRunAfterTheLastGoodFrame) {
-  // The hydrostatic density at the bottom of the column is 0.2 % above rho0: a band of 0.1 %
-  // must stop the very first step.
+  // The hydrostatic density at the bottom of the column is g H / c0^2 = 1/1600 = 0.06 % above
+  // rho0 (c0 = 40 sqrt(g H)): a band of 0.03 % must stop the very first step.
   auto settings = load_scene(IMPULSE_SOURCE_DIR "/scenes/dam_break_2d.json",
-                             {"/particle_spacing=0.0057", "/limits={\"density_band\": 0.001}"});
+                             {"/particle_spacing=0.0057", "/limits={\"density_band\": 0.0003}"});
   Simulation<2> sim(settings);
   auto by_id = [&] {
     std::map<std::int64_t, Vec<2>> x;
@@ -56,7 +56,7 @@ TEST(RunFailures, DensityOutOfBandStopsTheRunAfterTheLastGoodFrame) {
     const std::string message = e.what();
     EXPECT_NE(message.find("step 1 (t = "), std::string::npos) << message;
     EXPECT_NE(message.find("(fluid) at ("), std::string::npos) << message;
-    EXPECT_NE(message.find("limit /limits/density_band = 0.1 %"), std::string::npos) << message;
+    EXPECT_NE(message.find("limit /limits/density_band = 0.03 %"), std::string::npos) << message;
     EXPECT_NE(message.find("the last good state is in " + options.output_directory + "/checkpoint.bin"),
               std::string::npos) << message;
   }
