@@ -519,9 +519,13 @@ void Simulation<Dim>::remove_escaped_particles() {
   auto escaped = [&](std::size_t i) {
     return particles_.kind[i] == Kind::fluid && !settings_.domain.contains(particles_.position[i]);
   };
-  std::size_t first = 0;
-  while (first < particles_.size() && !escaped(first)) ++first;
-  if (first == particles_.size()) return;  // the common case: nothing to do, nothing allocated
+  // The first escaped particle, found in parallel (the lowest index: the same for any thread count).
+  const auto n = static_cast<std::int64_t>(particles_.size());
+  std::int64_t first = n;
+#pragma omp parallel for reduction(min : first) schedule(static)
+  for (std::int64_t i = 0; i < n; ++i)
+    if (escaped(static_cast<std::size_t>(i))) first = std::min(first, i);
+  if (first == n) return;  // the common case: nothing to do, nothing allocated
   std::vector<std::uint32_t> order;
   for (std::size_t i = 0; i < particles_.size(); ++i)
     if (escaped(i))
@@ -534,28 +538,38 @@ void Simulation<Dim>::remove_escaped_particles() {
 template <int Dim>
 void Simulation<Dim>::check_health(double dt) {
   const double rho0 = eos_.reference_density;
-  for (std::size_t i = 0; i < particles_.size(); ++i) {
+  auto healthy = [&](std::size_t i) {
     const bool finite = particles_.position[i].allFinite() && particles_.velocity[i].allFinite() &&
                         std::isfinite(particles_.density[i]);
     const bool fluid_in_domain =
         particles_.kind[i] == Kind::fluid && settings_.domain.contains(particles_.position[i]);
-    const double deviation = std::abs(particles_.density[i] / rho0 - 1.0);
-    if (finite && !(fluid_in_domain && deviation > settings_.density_band)) continue;
-    std::ostringstream message;
-    message << "step " << steps_ + 1 << " (t = " << time_ + dt << " s): particle id "
-            << particles_.id[i] << " (" << kind_name(particles_.kind[i]) << ") at ("
-            << particles_.position[i].transpose() << ") m ";
-    if (!finite)
-      message << "has a non-finite position, velocity or density";
-    else
-      message << "has density " << particles_.density[i] << " kg/m^3, " << deviation * 100.0
-              << " % from rho0 = " << rho0 << " (limit /limits/density_band = " << settings_.density_band * 100.0
-              << " %)";
-    message << "; the particles are left at the start of the step";
-    step_start_.restore(particles_);
-    restore_bodies();
-    throw SimulationError(message.str());
-  }
+    return finite && !(fluid_in_domain && std::abs(particles_.density[i] / rho0 - 1.0) > settings_.density_band);
+  };
+  // The first unhealthy particle, found in parallel (the lowest index, for any thread count).
+  const auto n = static_cast<std::int64_t>(particles_.size());
+  std::int64_t first = n;
+#pragma omp parallel for reduction(min : first) schedule(static)
+  for (std::int64_t i = 0; i < n; ++i)
+    if (!healthy(static_cast<std::size_t>(i))) first = std::min(first, i);
+  if (first == n) return;
+  const auto i = static_cast<std::size_t>(first);
+  const bool finite = particles_.position[i].allFinite() && particles_.velocity[i].allFinite() &&
+                      std::isfinite(particles_.density[i]);
+  const double deviation = std::abs(particles_.density[i] / rho0 - 1.0);
+  std::ostringstream message;
+  message << "step " << steps_ + 1 << " (t = " << time_ + dt << " s): particle id "
+          << particles_.id[i] << " (" << kind_name(particles_.kind[i]) << ") at ("
+          << particles_.position[i].transpose() << ") m ";
+  if (!finite)
+    message << "has a non-finite position, velocity or density";
+  else
+    message << "has density " << particles_.density[i] << " kg/m^3, " << deviation * 100.0
+            << " % from rho0 = " << rho0 << " (limit /limits/density_band = " << settings_.density_band * 100.0
+            << " %)";
+  message << "; the particles are left at the start of the step";
+  step_start_.restore(particles_);
+  restore_bodies();
+  throw SimulationError(message.str());
 }
 
 template class Simulation<2>;

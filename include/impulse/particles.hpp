@@ -63,7 +63,9 @@ struct ParticleSet {
   template <class T>
   static void apply(std::vector<T>& values, std::span<const std::uint32_t> order) {
     std::vector<T> reordered(order.size());
-    for (std::size_t n = 0; n < order.size(); ++n) reordered[n] = values[order[n]];
+    const auto count = static_cast<std::int64_t>(order.size());
+#pragma omp parallel for schedule(static)
+    for (std::int64_t n = 0; n < count; ++n) reordered[n] = values[order[n]];
     values.swap(reordered);
   }
 };

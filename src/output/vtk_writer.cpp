@@ -53,15 +53,28 @@ void write_particles_vtp(const std::string& path, const ParticleSet<2>& p, Kind 
   pressure->SetName("pressure");
   density->SetName("density");
   id->SetName("id");
+  // Arrays of the exact size (growing them by appending would hold up to twice the memory).
+  auto selected = [&](std::size_t i) { return p.kind[i] == kind && p.id[i] >= ids.first && p.id[i] < ids.end; };
+  vtkIdType count = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) count += selected(i) ? 1 : 0;
+  points->SetNumberOfPoints(count);
+  vertices->AllocateExact(count, count);
+  if (fields.velocity) velocity->SetNumberOfTuples(count);
+  if (fields.pressure) pressure->SetNumberOfValues(count);
+  if (fields.density) density->SetNumberOfValues(count);
+  if (fields.id) id->SetNumberOfValues(count);
+  if (with_vorticity) omega->SetNumberOfValues(count);
+  vtkIdType k = 0;
   for (std::size_t i = 0; i < p.size(); ++i) {
-    if (p.kind[i] != kind || p.id[i] < ids.first || p.id[i] >= ids.end) continue;
-    const vtkIdType point = points->InsertNextPoint(p.position[i].x(), p.position[i].y(), 0.0);
-    vertices->InsertNextCell(1, &point);
-    if (fields.velocity) velocity->InsertNextTuple3(p.velocity[i].x(), p.velocity[i].y(), 0.0);
-    if (fields.pressure) pressure->InsertNextValue(p.pressure[i]);
-    if (fields.density) density->InsertNextValue(p.density[i]);
-    if (fields.id) id->InsertNextValue(p.id[i]);
-    if (with_vorticity) omega->InsertNextValue(vorticity[i]);
+    if (!selected(i)) continue;
+    points->SetPoint(k, p.position[i].x(), p.position[i].y(), 0.0);
+    vertices->InsertNextCell(1, &k);
+    if (fields.velocity) velocity->SetTuple3(k, p.velocity[i].x(), p.velocity[i].y(), 0.0);
+    if (fields.pressure) pressure->SetValue(k, p.pressure[i]);
+    if (fields.density) density->SetValue(k, p.density[i]);
+    if (fields.id) id->SetValue(k, p.id[i]);
+    if (with_vorticity) omega->SetValue(k, vorticity[i]);
+    ++k;
   }
   vtkNew<vtkPolyData> poly;
   poly->SetPoints(points);

@@ -5,7 +5,6 @@
 // close in memory, then every particle's list holds the particles within support + skin.
 // The list stays valid while no particle has moved more than skin/2 since the rebuild: two
 // particles then cannot have closed a gap of more than the skin. Passes still test r < support.
-#include <omp.h>
 
 #include <algorithm>
 #include <cmath>
@@ -48,12 +47,9 @@ class NeighbourList {
 
   // The permutation that sorts particles by cell: new index n takes old index order[n].
   std::vector<std::uint32_t> cell_order(std::span<const Vec<Dim>> position) const {
-    std::vector<std::uint32_t> cell(position.size());
+    const std::vector<std::uint32_t> cell = cell_indices(position);
     std::vector<std::uint32_t> start(grid_.cell_count() + 1, 0);
-    for (std::size_t i = 0; i < position.size(); ++i) {
-      cell[i] = grid_.index(position[i]);
-      ++start[cell[i] + 1];
-    }
+    for (std::size_t i = 0; i < position.size(); ++i) ++start[cell[i] + 1];
     for (std::size_t c = 1; c < start.size(); ++c) start[c] += start[c - 1];
     std::vector<std::uint32_t> order(position.size());
     for (std::size_t i = 0; i < position.size(); ++i)
@@ -66,46 +62,38 @@ class NeighbourList {
     const std::size_t n = position.size();
     reference_position_.assign(position.begin(), position.end());
     cell_start_.assign(grid_.cell_count() + 1, 0);
+    const std::vector<std::uint32_t> cell = cell_indices(position);
     for (std::size_t i = 0; i < n; ++i) {
-      const std::uint32_t c = grid_.index(position[i]);
-      if (i > 0 && c < grid_.index(position[i - 1]))
+      if (i > 0 && cell[i] < cell[i - 1])
         throw std::logic_error("NeighbourList::build: the particles are not in cell order (see cell_order)");
-      ++cell_start_[c + 1];
+      ++cell_start_[cell[i] + 1];
     }
     for (std::size_t c = 1; c < cell_start_.size(); ++c) cell_start_[c] += cell_start_[c - 1];
 
+    // Two sweeps over the same candidates: count, then fill the exact-size list in place (no
+    // per-thread copies, so the list's memory is its entries once).
     const double reach2 = (support_radius_ + skin_) * (support_radius_ + skin_);
+    auto for_each_within_reach = [&](std::size_t i, auto&& visit) {
+      const Vec<Dim> xi = position[i];
+      grid_.for_each_adjacent(grid_.coordinates(xi), [&](std::uint32_t c) {
+        for (std::uint32_t j = cell_start_[c]; j < cell_start_[c + 1]; ++j)
+          if (j != i && displacement(position[j], xi).squaredNorm() < reach2) visit(j);
+      });
+    };
     offset_.assign(n + 1, 0);
-    std::vector<std::vector<std::uint32_t>> chunk(static_cast<std::size_t>(omp_get_max_threads()));
-    std::vector<std::size_t> chunk_begin(chunk.size() + 1, n);
-#pragma omp parallel
-    {
-      const auto t = static_cast<std::size_t>(omp_get_thread_num());
-      const auto threads = static_cast<std::size_t>(omp_get_num_threads());
-      const std::size_t begin = n * t / threads, end = n * (t + 1) / threads;
-      chunk_begin[t] = begin;
-      auto& mine = chunk[t];
-      mine.clear();
-      for (std::size_t i = begin; i < end; ++i) {
-        const Vec<Dim> xi = position[i];
-        grid_.for_each_adjacent(grid_.coordinates(xi), [&](std::uint32_t c) {
-          for (std::uint32_t j = cell_start_[c]; j < cell_start_[c + 1]; ++j)
-            if (j != i && displacement(position[j], xi).squaredNorm() < reach2) mine.push_back(j);
-        });
-        offset_[i + 1] = mine.size();  // local count for now
-      }
+    const auto count = static_cast<std::int64_t>(n);
+#pragma omp parallel for schedule(static)
+    for (std::int64_t i = 0; i < count; ++i) {
+      std::size_t found = 0;
+      for_each_within_reach(static_cast<std::size_t>(i), [&](std::uint32_t) { ++found; });
+      offset_[i + 1] = found;
     }
-    // Turn the per-chunk running counts into global offsets, then gather the chunks in order.
-    std::size_t total = 0;
-    for (std::size_t t = 0; t < chunk.size(); ++t) {
-      const std::size_t begin = chunk_begin[t], end = (t + 1 < chunk.size()) ? chunk_begin[t + 1] : n;
-      for (std::size_t i = begin; i < std::min(end, n); ++i) offset_[i + 1] += total;
-      total += chunk[t].size();
-    }
-    index_.resize(total);
-    for (std::size_t t = 0, at = 0; t < chunk.size(); ++t) {
-      std::copy(chunk[t].begin(), chunk[t].end(), index_.begin() + static_cast<std::ptrdiff_t>(at));
-      at += chunk[t].size();
+    for (std::size_t i = 0; i < n; ++i) offset_[i + 1] += offset_[i];
+    index_.resize(offset_[n]);
+#pragma omp parallel for schedule(static)
+    for (std::int64_t i = 0; i < count; ++i) {
+      std::size_t at = offset_[i];
+      for_each_within_reach(static_cast<std::size_t>(i), [&](std::uint32_t j) { index_[at++] = j; });
     }
   }
 
@@ -118,6 +106,14 @@ class NeighbourList {
   std::size_t entries() const { return index_.size(); }
 
  private:
+  std::vector<std::uint32_t> cell_indices(std::span<const Vec<Dim>> position) const {
+    std::vector<std::uint32_t> cell(position.size());
+    const auto n = static_cast<std::int64_t>(position.size());
+#pragma omp parallel for schedule(static)
+    for (std::int64_t i = 0; i < n; ++i) cell[i] = grid_.index(position[i]);
+    return cell;
+  }
+
   // Only at build and rebuild checks: the passes get the space as a template parameter.
   Vec<Dim> displacement(const Vec<Dim>& a, const Vec<Dim>& b) const {
     return periodic_ ? space_.displacement(a, b) : Vec<Dim>(a - b);
