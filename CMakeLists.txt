@@ -19,7 +19,7 @@ option(IMPULSE_NATIVE "Optimise for the build machine's CPU (-march=native); bin
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-find_package(VTK 9 REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
+find_package(VTK 9 REQUIRED COMPONENTS CommonCore CommonDataModel CommonExecutionModel IOXML)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
@@ -59,7 +59,7 @@ add_library(impulse
 target_include_directories(impulse PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(impulse
   PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json
-  PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::IOXML muparser::muparser PkgConfig::BULLET impulse_warnings)
+  PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::IOXML muparser::muparser PkgConfig::BULLET impulse_warnings)
 
 add_executable(impulse_cli src/cli/main.cpp)
 set_target_properties(impulse_cli PROPERTIES OUTPUT_NAME impulse)

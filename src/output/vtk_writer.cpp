@@ -3,6 +3,11 @@
 #include <vtkCellArray.h>
 #include <vtkDoubleArray.h>
 #include <vtkImageData.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkObjectFactory.h>
+#include <vtkPolyDataAlgorithm.h>
+#include <vtkStreamingDemandDrivenPipeline.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
@@ -37,55 +42,107 @@ void write_xml(const std::string& path, Data* data) {
 
 void write_polydata(const std::string& path, vtkPolyData* poly) { write_xml<vtkXMLPolyDataWriter>(path, poly); }
 
+// The particles of one .vtp file, handed to the writer one block of the particle arrays at a
+// time: the file holds one <Piece> per block (ParaView and VTK's reader join them), and a frame
+// never holds a second copy of every particle.
+class ParticlePieces : public vtkPolyDataAlgorithm {
+ public:
+  static ParticlePieces* New();
+  vtkTypeMacro(ParticlePieces, vtkPolyDataAlgorithm)
+
+  const ParticleSet<2>* particles = nullptr;
+  Kind kind = Kind::fluid;
+  const OutputSettings* fields = nullptr;
+  std::span<const double> vorticity;  // empty: not written
+  IdRange ids;
+
+ protected:
+  ParticlePieces() { SetNumberOfInputPorts(0); }
+
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector* out) override {
+    out->GetInformationObject(0)->Set(CAN_HANDLE_PIECE_REQUEST(), 1);
+    return 1;
+  }
+
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector* out) override {
+    vtkInformation* info = out->GetInformationObject(0);
+    const auto piece = static_cast<std::size_t>(info->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER()));
+    const auto pieces =
+        static_cast<std::size_t>(info->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES()));
+    const std::size_t n = particles->size();
+    fill(*vtkPolyData::GetData(info), n * piece / pieces, n * (piece + 1) / pieces);
+    return 1;
+  }
+
+ private:
+  // The selected particles among indices [begin, end), in arrays of the exact size.
+  void fill(vtkPolyData& poly, std::size_t begin, std::size_t end) const {
+    const ParticleSet<2>& p = *particles;
+    auto selected = [&](std::size_t i) { return p.kind[i] == kind && p.id[i] >= ids.first && p.id[i] < ids.end; };
+    vtkIdType count = 0;
+    for (std::size_t i = begin; i < end; ++i) count += selected(i) ? 1 : 0;
+    vtkNew<vtkPoints> points;
+    points->SetDataTypeToDouble();
+    points->SetNumberOfPoints(count);
+    vtkNew<vtkCellArray> vertices;
+    vertices->AllocateExact(count, count);
+    vtkNew<vtkDoubleArray> velocity, pressure, density, omega;
+    vtkNew<vtkTypeInt64Array> id;
+    velocity->SetName("velocity");
+    velocity->SetNumberOfComponents(3);
+    pressure->SetName("pressure");
+    density->SetName("density");
+    id->SetName("id");
+    omega->SetName("vorticity");
+    const bool with_vorticity = !vorticity.empty();
+    if (fields->velocity) velocity->SetNumberOfTuples(count);
+    if (fields->pressure) pressure->SetNumberOfValues(count);
+    if (fields->density) density->SetNumberOfValues(count);
+    if (fields->id) id->SetNumberOfValues(count);
+    if (with_vorticity) omega->SetNumberOfValues(count);
+    vtkIdType k = 0;
+    for (std::size_t i = begin; i < end; ++i) {
+      if (!selected(i)) continue;
+      points->SetPoint(k, p.position[i].x(), p.position[i].y(), 0.0);
+      vertices->InsertNextCell(1, &k);
+      if (fields->velocity) velocity->SetTuple3(k, p.velocity[i].x(), p.velocity[i].y(), 0.0);
+      if (fields->pressure) pressure->SetValue(k, p.pressure[i]);
+      if (fields->density) density->SetValue(k, p.density[i]);
+      if (fields->id) id->SetValue(k, p.id[i]);
+      if (with_vorticity) omega->SetValue(k, vorticity[i]);
+      ++k;
+    }
+    poly.SetPoints(points);
+    poly.SetVerts(vertices);
+    if (fields->velocity) poly.GetPointData()->AddArray(velocity);
+    if (fields->pressure) poly.GetPointData()->AddArray(pressure);
+    if (fields->density) poly.GetPointData()->AddArray(density);
+    if (fields->id) poly.GetPointData()->AddArray(id);
+    if (with_vorticity) poly.GetPointData()->AddArray(omega);
+    if (fields->velocity) poly.GetPointData()->SetActiveVectors("velocity");
+  }
+};
+vtkStandardNewMacro(ParticlePieces);
+
 }  // namespace
 
 void write_particles_vtp(const std::string& path, const ParticleSet<2>& p, Kind kind, const OutputSettings& fields,
-                         std::span<const double> vorticity, IdRange ids) {
-  const bool with_vorticity = fields.vorticity && vorticity.size() == p.size();
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  vtkNew<vtkCellArray> vertices;
-  vtkNew<vtkDoubleArray> velocity, pressure, density, omega;
-  omega->SetName("vorticity");
-  vtkNew<vtkTypeInt64Array> id;
-  velocity->SetName("velocity");
-  velocity->SetNumberOfComponents(3);
-  pressure->SetName("pressure");
-  density->SetName("density");
-  id->SetName("id");
-  // Arrays of the exact size (growing them by appending would hold up to twice the memory).
-  auto selected = [&](std::size_t i) { return p.kind[i] == kind && p.id[i] >= ids.first && p.id[i] < ids.end; };
-  vtkIdType count = 0;
-  for (std::size_t i = 0; i < p.size(); ++i) count += selected(i) ? 1 : 0;
-  points->SetNumberOfPoints(count);
-  vertices->AllocateExact(count, count);
-  if (fields.velocity) velocity->SetNumberOfTuples(count);
-  if (fields.pressure) pressure->SetNumberOfValues(count);
-  if (fields.density) density->SetNumberOfValues(count);
-  if (fields.id) id->SetNumberOfValues(count);
-  if (with_vorticity) omega->SetNumberOfValues(count);
-  vtkIdType k = 0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    if (!selected(i)) continue;
-    points->SetPoint(k, p.position[i].x(), p.position[i].y(), 0.0);
-    vertices->InsertNextCell(1, &k);
-    if (fields.velocity) velocity->SetTuple3(k, p.velocity[i].x(), p.velocity[i].y(), 0.0);
-    if (fields.pressure) pressure->SetValue(k, p.pressure[i]);
-    if (fields.density) density->SetValue(k, p.density[i]);
-    if (fields.id) id->SetValue(k, p.id[i]);
-    if (with_vorticity) omega->SetValue(k, vorticity[i]);
-    ++k;
-  }
-  vtkNew<vtkPolyData> poly;
-  poly->SetPoints(points);
-  poly->SetVerts(vertices);
-  if (fields.velocity) poly->GetPointData()->AddArray(velocity);
-  if (fields.pressure) poly->GetPointData()->AddArray(pressure);
-  if (fields.density) poly->GetPointData()->AddArray(density);
-  if (fields.id) poly->GetPointData()->AddArray(id);
-  if (with_vorticity) poly->GetPointData()->AddArray(omega);
-  if (fields.velocity) poly->GetPointData()->SetActiveVectors("velocity");
-  write_polydata(path, poly);
+                         std::span<const double> vorticity, IdRange ids, std::size_t particles_per_piece) {
+  vtkNew<ParticlePieces> source;
+  source->particles = &p;
+  source->kind = kind;
+  source->fields = &fields;
+  if (fields.vorticity && vorticity.size() == p.size()) source->vorticity = vorticity;
+  source->ids = ids;
+  vtkNew<vtkXMLPolyDataWriter> writer;
+  writer->SetFileName(path.c_str());
+  writer->SetInputConnection(source->GetOutputPort());
+  writer->SetNumberOfPieces(static_cast<int>(std::max<std::size_t>(1, (p.size() + particles_per_piece - 1) /
+                                                                       particles_per_piece)));
+  writer->SetDataModeToAppended();
+  writer->EncodeAppendedDataOff();
+  writer->SetCompressorTypeToZLib();
+  if (writer->Write() != 1) throw SimulationError("cannot write " + path);
 }
 
 void write_outline_vtp(const std::string& path, std::span<const Vec<2>> outline) {

@@ -63,6 +63,46 @@ TEST(VtkOutput, FluidFrameReadsBackWithVtk) {
   EXPECT_NE(pvd_text.str().find("timestep=\"0.01\" group=\"\" part=\"0\" file=\"fluid_000001.vtp\""), std::string::npos);
 }
 
+// A frame written in pieces reads back as one data set: every particle once, in order.
+TEST(VtkOutput, FrameInPiecesReadsBackWhole) {
+  ParticleSet<2> p;
+  for (int i = 0; i < 1000; ++i)
+    p.add(Vec<2>(0.01 * i, 0.5), Vec<2>(i, 0.0), 1000.0, 0.4, i % 10 == 3 ? Kind::wall : Kind::fluid);
+  const std::string dir = testing::TempDir() + "impulse_vtk_pieces";
+  std::filesystem::create_directories(dir);
+  const std::string file = dir + "/fluid_000000.vtp";
+  output::write_particles_vtp(file, p, Kind::fluid, OutputSettings{}, {}, {}, 300);
+  std::ifstream raw(file, std::ios::binary);
+  std::stringstream text;
+  text << raw.rdbuf();
+  std::size_t pieces = 0;
+  for (auto at = text.str().find("<Piece "); at != std::string::npos; at = text.str().find("<Piece ", at + 1)) ++pieces;
+  EXPECT_EQ(pieces, 4u);  // 1000 entries, 300 a piece
+
+  vtkNew<vtkXMLPolyDataReader> reader;
+  reader->SetFileName(file.c_str());
+  reader->Update();
+  vtkPolyData* poly = reader->GetOutput();
+  ASSERT_EQ(poly->GetNumberOfPoints(), 900);
+  EXPECT_EQ(poly->GetNumberOfVerts(), 900);
+  auto* id = poly->GetPointData()->GetArray("id");
+  auto* velocity = poly->GetPointData()->GetArray("velocity");
+  vtkIdType k = 0;
+  for (int i = 0; i < 1000; ++i) {
+    if (i % 10 == 3) continue;
+    EXPECT_EQ(id->GetComponent(k, 0), i);
+    EXPECT_EQ(velocity->GetComponent(k, 0), i);
+    double x[3];
+    poly->GetPoint(k, x);
+    EXPECT_DOUBLE_EQ(x[0], 0.01 * i);
+    ++k;
+  }
+  // Each vertex cell refers to its own point (the pieces' point ids are offset when joined).
+  vtkNew<vtkIdList> cell;
+  poly->GetVerts()->GetCellAtId(899, cell);
+  EXPECT_EQ(cell->GetId(0), 899);
+}
+
 // A body's frame: only its particles (by id range), and its outline as one closed polyline.
 TEST(VtkOutput, BodyParticlesAndOutlineReadBackWithVtk) {
   ParticleSet<2> p;

@@ -22,8 +22,11 @@ struct IdRange {
   std::int64_t first = 0;
   std::int64_t end = std::numeric_limits<std::int64_t>::max();
 };
+// The file holds one <Piece> per `particles_per_piece` entries of the particle arrays (VTK's
+// reader and ParaView join them): a frame never copies every particle at once.
 void write_particles_vtp(const std::string& path, const ParticleSet<2>& particles, Kind kind,
-                         const OutputSettings& fields, std::span<const double> vorticity = {}, IdRange ids = {});
+                         const OutputSettings& fields, std::span<const double> vorticity = {}, IdRange ids = {},
+                         std::size_t particles_per_piece = 200000);
 
 // A closed outline (a body's surface) as one polyline cell.
 void write_outline_vtp(const std::string& path, std::span<const Vec<2>> outline);
