@@ -377,6 +377,7 @@ void Simulation<Dim>::compute_rates() {
                                    sps_stress_);
     });
   }
+  if (passes.fused_lo_shao) correction_matrices_.resize(n);  // before the spans below are taken
   fluid::RatesInput<Dim> in{particles_.position, particles_.velocity, particles_.density, particles_.pressure,
                             particles_.sound_speed, particles_.mass, particles_.kind, viscous_velocity};
   in.correction = correction_matrices_;
@@ -384,7 +385,6 @@ void Simulation<Dim>::compute_rates() {
   const fluid::RatesOutput<Dim> out{density_rate_, acceleration_, viscous_signal_};
   if (passes.fused_lo_shao) {
     const auto& lo_shao = std::get<fluid::LaminarViscosity>(viscosity_);
-    correction_matrices_.resize(n);
     timers_.time(pass::corrected_rates, [&] {
       std::visit([&](const auto& kernel, const auto& correction, const auto& space, const auto& diffusion) {
         using Correction = std::decay_t<decltype(correction)>;

@@ -5,8 +5,8 @@
 //   fluid particle inside the cylinder;
 // - Scott Russell generator, prescribed: the wave it makes travels with the solitary-wave
 //   celerity sqrt(g (D + a)) of its measured amplitude, within 10 %;
-// - sliding wedge, prescribed: the highest and lowest surface at t = 1 s against 1.075 m / 0.764 m
-//   (within 0.03 m and 0.04 m; the 0.03 m target for the lowest is not met, see below).
+// - sliding wedge, prescribed: the highest and lowest surface at t = 1 s against 1.075 m / 0.764 m,
+//   both within 0.03 m.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -153,9 +153,9 @@ TEST(SlidingWedge, PrescribedSurfaceExtremesAtOneSecond) {
               lowest_reference);
   EXPECT_EQ(sim.fluid_inside_bodies(), 0u);
   EXPECT_EQ(sim.fluid_inside_walls(), 0u);
-  EXPECT_NEAR(highest, highest_reference, 0.03);  // measured: 1.0705 m (-0.0045 m)
-  // The target is 0.03 m; the trough is 0.032 m shallower than the paper's 0.764 m (measured 0.7961 m,
-  // uncorrected 0.7976 m), so the bound is 0.04 m. The source does not say whether 0.764 m is measured
-  // or the paper's own SPH (tests/data/heinrich1992_free_surface_scalars.csv).
-  EXPECT_NEAR(lowest, lowest_reference, 0.04);
+  EXPECT_NEAR(highest, highest_reference, 0.03);  // measured: 1.0710 m (-0.0040 m)
+  // Measured 0.7871 m (+0.0231 m) with the scene's delta-SPH; with the Shepard filter it was 0.7961 m
+  // (+0.0321 m, outside 0.03 m). The source does not say whether 0.764 m is measured or the paper's
+  // own SPH (tests/data/heinrich1992_free_surface_scalars.csv).
+  EXPECT_NEAR(lowest, lowest_reference, 0.03);
 }
