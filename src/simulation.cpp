@@ -1,7 +1,8 @@
 #include "impulse/simulation.hpp"
 
-#include <cstdio>
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <map>
 #include <sstream>
@@ -66,6 +67,18 @@ std::variant<boundaries::OpenSpace<Dim>, boundaries::PeriodicSpace<Dim>> make_sp
   for (bool p : s.periodic) any = any || p;
   if (!any) return boundaries::OpenSpace<Dim>{};
   return boundaries::PeriodicSpace<Dim>{s.domain.min, s.domain.max - s.domain.min, s.periodic};
+}
+
+// The lowest index i < n with found(i), or n: searched on all threads, the same answer for any
+// thread count (a min-reduction).
+template <class Predicate>
+std::size_t first_where(std::size_t n, Predicate&& found) {
+  const auto count = static_cast<std::int64_t>(n);
+  std::int64_t first = count;
+#pragma omp parallel for reduction(min : first) schedule(static)
+  for (std::int64_t i = 0; i < count; ++i)
+    if (found(static_cast<std::size_t>(i))) first = std::min(first, i);
+  return static_cast<std::size_t>(first);
 }
 
 }  // namespace
@@ -519,13 +532,7 @@ void Simulation<Dim>::remove_escaped_particles() {
   auto escaped = [&](std::size_t i) {
     return particles_.kind[i] == Kind::fluid && !settings_.domain.contains(particles_.position[i]);
   };
-  // The first escaped particle, found in parallel (the lowest index: the same for any thread count).
-  const auto n = static_cast<std::int64_t>(particles_.size());
-  std::int64_t first = n;
-#pragma omp parallel for reduction(min : first) schedule(static)
-  for (std::int64_t i = 0; i < n; ++i)
-    if (escaped(static_cast<std::size_t>(i))) first = std::min(first, i);
-  if (first == n) return;  // the common case: nothing to do, nothing allocated
+  if (first_where(particles_.size(), escaped) == particles_.size()) return;  // the common case: nothing allocated
   std::vector<std::uint32_t> order;
   for (std::size_t i = 0; i < particles_.size(); ++i)
     if (escaped(i))
@@ -538,32 +545,26 @@ void Simulation<Dim>::remove_escaped_particles() {
 template <int Dim>
 void Simulation<Dim>::check_health(double dt) {
   const double rho0 = eos_.reference_density;
-  auto healthy = [&](std::size_t i) {
-    const bool finite = particles_.position[i].allFinite() && particles_.velocity[i].allFinite() &&
-                        std::isfinite(particles_.density[i]);
+  auto finite = [&](std::size_t i) {
+    return particles_.position[i].allFinite() && particles_.velocity[i].allFinite() &&
+           std::isfinite(particles_.density[i]);
+  };
+  auto deviation = [&](std::size_t i) { return std::abs(particles_.density[i] / rho0 - 1.0); };
+  auto unhealthy = [&](std::size_t i) {
     const bool fluid_in_domain =
         particles_.kind[i] == Kind::fluid && settings_.domain.contains(particles_.position[i]);
-    return finite && !(fluid_in_domain && std::abs(particles_.density[i] / rho0 - 1.0) > settings_.density_band);
+    return !finite(i) || (fluid_in_domain && deviation(i) > settings_.density_band);
   };
-  // The first unhealthy particle, found in parallel (the lowest index, for any thread count).
-  const auto n = static_cast<std::int64_t>(particles_.size());
-  std::int64_t first = n;
-#pragma omp parallel for reduction(min : first) schedule(static)
-  for (std::int64_t i = 0; i < n; ++i)
-    if (!healthy(static_cast<std::size_t>(i))) first = std::min(first, i);
-  if (first == n) return;
-  const auto i = static_cast<std::size_t>(first);
-  const bool finite = particles_.position[i].allFinite() && particles_.velocity[i].allFinite() &&
-                      std::isfinite(particles_.density[i]);
-  const double deviation = std::abs(particles_.density[i] / rho0 - 1.0);
+  const std::size_t i = first_where(particles_.size(), unhealthy);
+  if (i == particles_.size()) return;
   std::ostringstream message;
   message << "step " << steps_ + 1 << " (t = " << time_ + dt << " s): particle id "
           << particles_.id[i] << " (" << kind_name(particles_.kind[i]) << ") at ("
           << particles_.position[i].transpose() << ") m ";
-  if (!finite)
+  if (!finite(i))
     message << "has a non-finite position, velocity or density";
   else
-    message << "has density " << particles_.density[i] << " kg/m^3, " << deviation * 100.0
+    message << "has density " << particles_.density[i] << " kg/m^3, " << deviation(i) * 100.0
             << " % from rho0 = " << rho0 << " (limit /limits/density_band = " << settings_.density_band * 100.0
             << " %)";
   message << "; the particles are left at the start of the step";

@@ -49,8 +49,10 @@ TOOLS = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.join(TOOLS, "..")
 sys.path.insert(0, TOOLS)
 import compare_cases  # noqa: E402  (reference readers and the case measures)
+import stress_stability  # noqa: E402  (the speed of sound of a scene, scaled)
 
 G = 9.81
+FIELDS = ["case", "variant", "dp_m", "particles", "steps", "wall_s", "error", "status", "note"]
 
 CASES = {
     "elliptic_drop": {"scene": "elliptic_drop_2d", "dp": 0.05, "end": 0.0042, "set": ["/output/interval=0.0005"]},
@@ -78,11 +80,9 @@ def overrides_of(case, variant, factor):
     spec = CASES[case]
     out = [f"/particle_spacing={spec['dp'] * factor:.8g}", f"/time/end={spec['end']}"] + spec["set"]
     for o in VARIANTS[variant]:
-        if o == "C0_X0.75":  # three quarters of the scene's speed of sound, in the scene's own form
+        if o == "C0_X0.75":  # three quarters of the scene's speed of sound
             with open(os.path.join(ROOT, "scenes", spec["scene"] + ".json")) as f:
-                c0 = json.load(f)["fluid_properties"]["sound_speed"]
-            out.append(f"/fluid_properties/sound_speed/times_sqrt_g_depth={0.75 * c0['times_sqrt_g_depth']:g}"
-                       if isinstance(c0, dict) else f"/fluid_properties/sound_speed={0.75 * c0:g}")
+                out.append(stress_stability.scaled_sound_speed(json.load(f), 0.75))
         else:
             out.append(o.replace("END", str(spec["end"])))
     return out
@@ -251,11 +251,10 @@ def main():
     if not os.access(args.impulse, os.X_OK):
         sys.exit(f"bench_accuracy: {args.impulse} is not an executable (build first, or pass --impulse)")
     os.makedirs(args.out, exist_ok=True)
-    fields = ["case", "variant", "dp_m", "particles", "steps", "wall_s", "error", "status", "note"]
     rows = []
     with open(os.path.join(args.out, "accuracy.csv"), "w", newline="") as f, \
             tempfile.TemporaryDirectory() as workdir:
-        writer = csv.DictWriter(f, fieldnames=fields, extrasaction="ignore")
+        writer = csv.DictWriter(f, fieldnames=FIELDS, extrasaction="ignore")
         writer.writeheader()
         for case in args.case or list(CASES):
             for variant in args.variant or list(VARIANTS):
@@ -279,12 +278,10 @@ def main():
 
 def report(rows, out):
     """The plot and the markdown table of completed and failed runs."""
-    if out:
-        with open(os.path.join(out, "accuracy.csv"), "w", newline="") as f:
-            fields = ["case", "variant", "dp_m", "particles", "steps", "wall_s", "error", "status", "note"]
-            writer = csv.DictWriter(f, fieldnames=fields, extrasaction="ignore")
-            writer.writeheader()
-            writer.writerows(rows)
+    with open(os.path.join(out, "accuracy.csv"), "w", newline="") as f:
+        writer = csv.DictWriter(f, fieldnames=FIELDS, extrasaction="ignore")
+        writer.writeheader()
+        writer.writerows(rows)
     plot(rows, os.path.join(out, "accuracy.png"))
     print("\n| case | variant | dp (m) | particles | steps | wall (s) | error | observed order |")
     print("|---|---|---|---|---|---|---|---|")

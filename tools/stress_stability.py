@@ -163,18 +163,19 @@ MARGIN_COARSENING = {"dam_break_dualsphysics_2d": 4.0, "floating_boxes_2d": 1.5,
                      "sliding_wedge_coupled_2d": 1.0, "scott_russell_coupled_2d": 1.0}
 
 
+def scaled_sound_speed(scene, factor):
+    """The --set that scales a scene's speed of sound, in the form the scene gives it."""
+    c0 = scene["fluid_properties"]["sound_speed"]
+    if isinstance(c0, dict):
+        return f"/fluid_properties/sound_speed/times_sqrt_g_depth={c0['times_sqrt_g_depth'] * factor:.6g}"
+    return f"/fluid_properties/sound_speed={c0 * factor:.6g}"
+
+
 def margin_variants(scene):
     """(label, overrides) of the perturbed settings of one scene: its CFL doubled, its c0 scaled."""
     cfl = scene["time"].get("cfl", 0.2)
-    c0 = scene["fluid_properties"]["sound_speed"]
-
-    def sound_speed(factor):
-        if isinstance(c0, dict):
-            return f"/fluid_properties/sound_speed/times_sqrt_g_depth={c0['times_sqrt_g_depth'] * factor:.6g}"
-        return f"/fluid_properties/sound_speed={c0 * factor:.6g}"
-
     return {"own": [], "cfl x2": [f"/time/cfl={min(1.0, 2 * cfl):g}"],
-            "c0 x0.5": [sound_speed(0.5)], "c0 x0.75": [sound_speed(0.75)]}
+            "c0 x0.5": [scaled_sound_speed(scene, 0.5)], "c0 x0.75": [scaled_sound_speed(scene, 0.75)]}
 
 
 def run_margins(binary, names, out):

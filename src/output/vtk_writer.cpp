@@ -29,15 +29,21 @@ namespace impulse::output {
 
 namespace {
 
-template <class Writer, class Data>
-void write_xml(const std::string& path, Data* data) {
+// Every file: appended raw binary, zlib-compressed. `connect` gives the writer its input.
+template <class Writer, class Connect>
+void write_xml_with(const std::string& path, Connect&& connect) {
   vtkNew<Writer> writer;
   writer->SetFileName(path.c_str());
-  writer->SetInputData(data);
+  connect(*writer);
   writer->SetDataModeToAppended();
   writer->EncodeAppendedDataOff();
   writer->SetCompressorTypeToZLib();
   if (writer->Write() != 1) throw SimulationError("cannot write " + path);
+}
+
+template <class Writer, class Data>
+void write_xml(const std::string& path, Data* data) {
+  write_xml_with<Writer>(path, [&](Writer& writer) { writer.SetInputData(data); });
 }
 
 void write_polydata(const std::string& path, vtkPolyData* poly) { write_xml<vtkXMLPolyDataWriter>(path, poly); }
@@ -134,15 +140,11 @@ void write_particles_vtp(const std::string& path, const ParticleSet<2>& p, Kind 
   source->fields = &fields;
   if (fields.vorticity && vorticity.size() == p.size()) source->vorticity = vorticity;
   source->ids = ids;
-  vtkNew<vtkXMLPolyDataWriter> writer;
-  writer->SetFileName(path.c_str());
-  writer->SetInputConnection(source->GetOutputPort());
-  writer->SetNumberOfPieces(static_cast<int>(std::max<std::size_t>(1, (p.size() + particles_per_piece - 1) /
-                                                                       particles_per_piece)));
-  writer->SetDataModeToAppended();
-  writer->EncodeAppendedDataOff();
-  writer->SetCompressorTypeToZLib();
-  if (writer->Write() != 1) throw SimulationError("cannot write " + path);
+  const auto pieces = std::max<std::size_t>(1, (p.size() + particles_per_piece - 1) / particles_per_piece);
+  write_xml_with<vtkXMLPolyDataWriter>(path, [&](vtkXMLPolyDataWriter& writer) {
+    writer.SetInputConnection(source->GetOutputPort());
+    writer.SetNumberOfPieces(static_cast<int>(pieces));
+  });
 }
 
 void write_outline_vtp(const std::string& path, std::span<const Vec<2>> outline) {
