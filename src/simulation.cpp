@@ -88,7 +88,7 @@ fluid::AnyDensityDiffusion make_diffusion(const Settings<Dim>& s) {
   using Diffusion = fluid::AnyDensityDiffusion;
   if (s.density_diffusion <= 0.0) return Diffusion(fluid::NoDensityDiffusion{});
   const double h = s.smoothing_length();
-  const fluid::MolteniColagrossiDiffusion plain{s.density_diffusion * h * s.sound_speed, 0.01 * h * h};
+  const fluid::MolteniColagrossiDiffusion plain{s.density_diffusion * h * s.sound_speed};
   if (s.density_diffusion_form == DensityDiffusionForm::molteni_colagrossi) return Diffusion(plain);
   fluid::FourtakasDiffusion fourtakas{plain, s.reference_density,
                                       s.gamma / (s.sound_speed * s.sound_speed), 1.0 / s.gamma, {}};

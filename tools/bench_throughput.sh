@@ -6,8 +6,12 @@
 #
 #   tools/bench_throughput.sh [STEPS]        fixed-step ladder (default 200 steps)
 #   tools/bench_throughput.sh --window       the first 0.1 s at dp = 0.005 m with 2 threads
-#   tools/bench_throughput.sh --viscosity [STEPS]  viscosity models and the Bonet-Lok correction,
-#                                            dp = 0.01 m, 2 threads (default 300 steps)
+#   tools/bench_throughput.sh --viscosity [STEPS] [impulse run options...]
+#                                            viscosity models and the Bonet-Lok correction,
+#                                            dp = 0.01 m, 2 threads (default 300 steps); e.g.
+#                                            --set /density_filter/delta_sph=0 to time the pair
+#                                            pass without density diffusion, --threads is not
+#                                            accepted (THREADS=1 in the environment instead)
 set -euo pipefail
 here="$(cd "$(dirname "$0")/.." && pwd)"
 impulse="${IMPULSE:-$here/build/impulse}"
@@ -34,13 +38,15 @@ if [ "${1:-}" = "--window" ]; then
 fi
 if [ "${1:-}" = "--viscosity" ]; then
   steps="${2:-300}"
+  shift $(( $# >= 2 ? 2 : 1 ))
+  threads="${THREADS:-2}"
   for spec in '{"model":"artificial","alpha":0.02}' \
               '{"model":"laminar"}' '{"model":"laminar","correction":"bonet_lok"}' \
               '{"model":"laminar_sps"}' '{"model":"laminar_sps","correction":"bonet_lok"}' \
               '{"model":"laminar","laminar_form":"stress"}' '{"model":"laminar","laminar_form":"stress","correction":"bonet_lok"}'; do
     best=""
     for repeat in 1 2 3; do  # best of three: short runs on a shared machine are noisy
-      line=$(run 2 0.01 --max-steps "$steps" --set "/viscosity=$spec")
+      line=$(run "$threads" 0.01 --max-steps "$steps" --set "/viscosity=$spec" "$@")
       wall=$(echo "$line" | awk '{print $6}')
       if [ -z "$best" ] || awk -v a="$wall" -v b="$(echo "$best" | awk '{print $6}')" 'BEGIN {exit !(a < b)}'; then
         best="$line"

@@ -25,10 +25,11 @@ AnyKernel<Dim> make_kernel(KernelType type, double smoothing_length) {
   return kernels::Quadratic<Dim>(smoothing_length);
 }
 
-// grad_a W(r_a - r_b) = dW/dr * r_ab / |r_ab|
+// grad_a W(r_a - r_b) = (dW/dr / |r_ab|) r_ab; each kernel gives dW/dr / r in closed form, which
+// spares the pair pass a division on its longest dependency chain.
 template <int Dim, class Kernel>
 inline Vec<Dim> kernel_gradient(const Kernel& kernel, const Vec<Dim>& r_ab, double r) {
-  return r > 0.0 ? Vec<Dim>(kernel.derivative(r) / r * r_ab) : Vec<Dim>::Zero();
+  return r > 0.0 ? Vec<Dim>(kernel.derivative_over_r(r) * r_ab) : Vec<Dim>::Zero();
 }
 
 }  // namespace impulse

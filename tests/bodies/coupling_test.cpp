@@ -100,7 +100,8 @@ TEST(Coupling, LoadIsTheSumOfThePairForces) {
       const double r = r_ab.norm();
       if (r >= kernel.support_radius()) continue;
       const Vec<2> grad = kernel_gradient<2>(kernel, r_ab, r);
-      const fluid::Pair<2> pair{r_ab, p.velocity[a] - p.velocity[b], grad, r * r, p.density[a], p.density[b],
+      const fluid::Pair<2> pair{r_ab, p.velocity[a] - p.velocity[b], grad, r * r,
+                                1.0 / (r * r + 0.01 * kernel.h * kernel.h), p.density[a], p.density[b],
                                 p.sound_speed[a], p.sound_speed[b], p.mass[b]};
       const double pressure = p.pressure[a] / (p.density[a] * p.density[a]) + p.pressure[b] / (p.density[b] * p.density[b]);
       const Vec<2> f = p.mass[a] * (-p.mass[b] * pressure * grad + viscosity.acceleration(pair));

@@ -61,6 +61,17 @@ TYPED_TEST(KernelTest, DerivativeMatchesFiniteDifference) {
   }
 }
 
+// The closed form the gradient uses against the derivative it stands for, across the support
+// (including the cubic spline's two branches) and outside it.
+TYPED_TEST(KernelTest, DerivativeOverRadiusMatchesDerivativeDividedByRadius) {
+  typename TypeParam::Kernel kernel(0.05);
+  for (double q = 0.013; q < 2.2; q += 0.0417) {
+    const double r = q * kernel.h;
+    EXPECT_NEAR(kernel.derivative_over_r(r), kernel.derivative(r) / r,
+                1e-12 * std::abs(kernel.value(0.0)) / (kernel.h * kernel.h)) << "q = " << q;
+  }
+}
+
 TYPED_TEST(KernelTest, GradientIsAntisymmetricAndRadial) {
   constexpr int Dim = TypeParam::Dim;
   typename TypeParam::Kernel kernel(0.1);

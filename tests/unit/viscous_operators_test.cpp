@@ -198,7 +198,7 @@ TEST(DensityDiffusion, SmoothsABumpAndConservesTheVolumeWeightedSum) {
   std::vector<Vec<2>> acceleration(n);
   const fluid::RatesInput<2> in{p.position, p.velocity, p.density, p.pressure, p.sound_speed, p.mass, p.kind, p.velocity};
   const double h = patch.kernel.h;
-  const fluid::MolteniColagrossiDiffusion diffusion{0.1 * h * 20.0, 0.01 * h * h};
+  const fluid::MolteniColagrossiDiffusion diffusion{0.1 * h * 20.0};
   fluid::continuity_and_momentum<2, fluid::NoCorrection>(patch.kernel, fluid::ArtificialViscosity{0.0, h}, open_space,
                                                          patch.neighbours, in, Vec<2>::Zero(),
                                                          fluid::RatesOutput<2>{rate, acceleration, signal}, diffusion);

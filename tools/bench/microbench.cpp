@@ -9,6 +9,7 @@
 #include <random>
 
 #include "impulse/fluid/eos_tait.hpp"
+#include "impulse/fluid/lo_shao_corrected.hpp"
 #include "impulse/fluid/rates.hpp"
 
 using namespace impulse;
@@ -70,8 +71,47 @@ void pair_pass(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * state.range(0));
 }
 
+// The paper's viscous model with and without its correction: Lo & Shao laminar viscosity, and
+// the same with L_a grad W in the viscous term (L_a summed in the same sweep).
+void pair_pass_laminar(benchmark::State& state) {
+  Block block(state.range(0));
+  auto& p = block.particles;
+  std::vector<double> density_rate(p.size()), signal(p.size());
+  std::vector<Vec<2>> acceleration(p.size());
+  const fluid::RatesInput<2> in{p.position, p.velocity, p.density, p.pressure, p.sound_speed, p.mass, p.kind, p.velocity};
+  const fluid::RatesOutput<2> out{density_rate, acceleration, signal};
+  const fluid::LaminarViscosity viscosity{1e-6, block.kernel.h};
+  const boundaries::OpenSpace<2> space;
+  for (auto _ : state) {
+    fluid::continuity_and_momentum<2, fluid::NoCorrection>(block.kernel, viscosity, space, block.neighbours, in,
+                                                           Vec<2>(0, -9.81), out);
+    benchmark::DoNotOptimize(acceleration.data());
+  }
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+
+void pair_pass_laminar_corrected(benchmark::State& state) {
+  Block block(state.range(0));
+  auto& p = block.particles;
+  std::vector<double> density_rate(p.size()), signal(p.size());
+  std::vector<Vec<2>> acceleration(p.size());
+  std::vector<Mat<2>> correction(p.size());
+  const fluid::RatesInput<2> in{p.position, p.velocity, p.density, p.pressure, p.sound_speed, p.mass, p.kind, p.velocity};
+  const fluid::RatesOutput<2> out{density_rate, acceleration, signal};
+  const fluid::LaminarViscosity viscosity{1e-6, block.kernel.h};
+  const boundaries::OpenSpace<2> space;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(fluid::lo_shao_corrected_rates<2, fluid::CorrectViscous>(
+        block.kernel, viscosity, space, block.neighbours, in, Vec<2>(0, -9.81), 0.05, correction, out));
+    benchmark::DoNotOptimize(acceleration.data());
+  }
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+
 }  // namespace
 
 BENCHMARK(neighbour_rebuild)->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(pair_pass)->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(pair_pass_laminar)->Arg(40'000)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(pair_pass_laminar_corrected)->Arg(40'000)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_MAIN();

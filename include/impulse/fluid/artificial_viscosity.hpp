@@ -17,7 +17,7 @@ struct ArtificialViscosity {
     const double v_dot_r = p.v_ab.dot(p.r_ab);
     if (v_dot_r >= 0.0) return Vec<Dim>::Zero();
     const double h = smoothing_length;
-    const double mu = h * v_dot_r / (p.r2 + 0.01 * h * h);
+    const double mu = h * v_dot_r * p.inverse_r2_eta2;
     const double c_mean = 0.5 * (p.sound_speed_a + p.sound_speed_b);
     const double rho_mean = 0.5 * (p.density_a + p.density_b);
     const double Pi = -alpha * c_mean * mu / rho_mean;

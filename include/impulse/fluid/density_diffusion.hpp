@@ -16,7 +16,7 @@ struct NoDensityDiffusion {
   static constexpr const char* name = "no density diffusion";
   static constexpr bool enabled = false;
   template <int Dim>
-  double rate(const Vec<Dim>&, double, const Vec<Dim>&, double, double, double) const {
+  double rate(const Vec<Dim>&, const Vec<Dim>&, double, double, double, double) const {
     return 0.0;
   }
 };
@@ -25,14 +25,14 @@ struct MolteniColagrossiDiffusion {
   static constexpr const char* name = "delta-SPH (Molteni & Colagrossi)";
   static constexpr bool enabled = true;
   double delta_h_c0;  // delta * h * c0, m^2/s
-  double eta2;        // 0.01 h^2
 
-  // Contribution of neighbour b to particle a's density rate.
+  // Contribution of neighbour b to particle a's density rate; the pair pass hands over
+  // 1 / (|r_ab|^2 + 0.01 h^2), which it shares with the viscous terms.
   template <int Dim>
-  double rate(const Vec<Dim>& r_ab, double r2, const Vec<Dim>& grad_w, double rho_a, double rho_b,
+  double rate(const Vec<Dim>& r_ab, const Vec<Dim>& grad_w, double inverse_r2_eta2, double rho_a, double rho_b,
               double volume_b) const {
     // psi_ab . grad W with (r_b - r_a) = -r_ab
-    return -delta_h_c0 * volume_b * 2.0 * (rho_b - rho_a) * r_ab.dot(grad_w) / (r2 + eta2);
+    return -delta_h_c0 * volume_b * 2.0 * (rho_b - rho_a) * r_ab.dot(grad_w) * inverse_r2_eta2;
   }
 };
 
@@ -51,7 +51,7 @@ struct FourtakasDiffusion {
   std::array<double, 3> gravity{};     // m/s^2, the first Dim components used
 
   template <int Dim>
-  double rate(const Vec<Dim>& r_ab, double r2, const Vec<Dim>& grad_w, double rho_a, double rho_b,
+  double rate(const Vec<Dim>& r_ab, const Vec<Dim>& grad_w, double inverse_r2_eta2, double rho_a, double rho_b,
               double volume_b) const {
     double g_dot_r_ba = 0.0;
     for (int d = 0; d < Dim; ++d) g_dot_r_ba -= gravity[static_cast<std::size_t>(d)] * r_ab[d];
@@ -60,7 +60,7 @@ struct FourtakasDiffusion {
     // left out is below 1e-9, and a pow per pair would cost two thirds of the pass.
     const double x = reference_density_over_b * g_dot_r_ba;
     const double hydrostatic = reference_density * inverse_gamma * x * (1.0 + 0.5 * (inverse_gamma - 1.0) * x);
-    return plain.rate<Dim>(r_ab, r2, grad_w, rho_a, rho_b - hydrostatic, volume_b);
+    return plain.rate<Dim>(r_ab, grad_w, inverse_r2_eta2, rho_a, rho_b - hydrostatic, volume_b);
   }
 };
 

@@ -13,9 +13,8 @@ struct LaminarViscosity {
 
   template <int Dim>
   Vec<Dim> acceleration(const Pair<Dim>& p) const {
-    const double eta2 = 0.01 * smoothing_length * smoothing_length;
-    const double factor = 4.0 * kinematic_viscosity * p.r_ab.dot(p.grad_w) /
-                          ((p.density_a + p.density_b) * (p.r2 + eta2));
+    const double factor =
+        4.0 * kinematic_viscosity * p.r_ab.dot(p.grad_w) * p.inverse_r2_eta2 / (p.density_a + p.density_b);
     return p.mass_b * factor * p.v_ab;
   }
 };

@@ -106,19 +106,23 @@ void continuity_and_momentum(const Kernel& kernel, const Viscosity& viscosity, c
       const Vec<Dim> v_ab = v_a - in.velocity[b];
       density_rate += mass_b * v_ab.dot(grad);  // eq. (6)
       if (wall_a) return;
+      // Divisions sit on the pass's longest dependency chains: one each for 1/rho_b and
+      // 1/(r^2 + 0.01 h^2) serves every term below.
+      const double rho_b = in.density[b];
+      const double inverse_rho_b = 1.0 / rho_b;
+      const double inverse_r2_eta2 = 1.0 / (r2 + eta2);
       if constexpr (Diffusion::enabled)
         if (fluid_a && in.kind[b] == Kind::fluid)
-          density_rate += diffusion.rate(r_ab, r2, grad, rho_a, in.density[b], mass_b / in.density[b]);
+          density_rate += diffusion.rate(r_ab, grad, inverse_r2_eta2, rho_a, rho_b, mass_b * inverse_rho_b);
       Vec<Dim> grad_corrected = grad;
       if constexpr (Correction::viscous) grad_corrected = in.correction[a] * grad;  // L = I off the fluid
-      const double rho_b = in.density[b];
-      const double p_over_rho2_b = in.pressure[b] / (rho_b * rho_b);
+      const double p_over_rho2_b = in.pressure[b] * (inverse_rho_b * inverse_rho_b);
       const Vec<Dim>& grad_pressure = Correction::pressure ? grad_corrected : grad;
       acceleration -= mass_b * (p_over_rho2_a + p_over_rho2_b) * grad_pressure;  // eq. (5)
-      const Pair<Dim> pair{r_ab, v_a - in.viscous_velocity[b], grad_corrected, r2, rho_a, rho_b,
+      const Pair<Dim> pair{r_ab, v_a - in.viscous_velocity[b], grad_corrected, r2, inverse_r2_eta2, rho_a, rho_b,
                            in.sound_speed[a], in.sound_speed[b], mass_b};
       acceleration += viscous_acceleration(viscosity, pair, in, static_cast<std::size_t>(a), b);
-      signal = std::max(signal, std::abs(h * v_ab.dot(r_ab) / (r2 + eta2)));
+      signal = std::max(signal, std::abs(h * v_ab.dot(r_ab) * inverse_r2_eta2));
     });
     out.density_rate[a] = density_rate;
     out.acceleration[a] = fluid_a ? Vec<Dim>(acceleration + gravity) : wall_a ? Vec<Dim>::Zero() : acceleration;

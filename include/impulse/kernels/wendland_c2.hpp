@@ -12,6 +12,7 @@ struct WendlandC2 {
 
   explicit WendlandC2(double smoothing_length)
       : h(smoothing_length),
+        inverse_h(1.0 / h),
         alpha(Dim == 2 ? 7.0 / (4.0 * pi * h * h) : 21.0 / (16.0 * pi * h * h * h)) {}
 
   double support_radius() const { return 2.0 * h; }
@@ -29,8 +30,16 @@ struct WendlandC2 {
     const double s = 1.0 - 0.5 * q;
     return -5.0 * alpha / h * q * s * s * s;
   }
+  // (dW/dr) / r = -5 alpha (1 - q/2)^3 / h^2: the q cancels, so the gradient needs no division.
+  double derivative_over_r(double r) const {
+    const double q = r * inverse_h;
+    if (q >= 2.0) return 0.0;
+    const double s = 1.0 - 0.5 * q;
+    return -5.0 * alpha * inverse_h * inverse_h * s * s * s;
+  }
 
   double h;
+  double inverse_h;
   double alpha;
 };
 
