@@ -5,7 +5,8 @@
 //   particles  every array of the ParticleSet, and the last accelerations (they bound the next
 //           neighbour-list displacement)
 //   integrator  Verlet's phi^{n-1} and step count (the predictor-corrector keeps none)
-//   bodies  each body's state, start state, stop flag and load; Bullet's raw state if coupled
+//   bodies  each body's state, start state, stop flag, load and last-step accelerations;
+//           Bullet's raw state if coupled
 #include <cstring>
 
 #include "impulse/errors.hpp"
@@ -16,7 +17,7 @@ namespace impulse {
 namespace {
 
 constexpr char magic[] = "IMPULSE-CHECKPOINT";
-constexpr std::uint32_t format_version = 1;
+constexpr std::uint32_t format_version = 2;  // 2: the bodies' last-step accelerations
 
 class Writer {
  public:
@@ -139,6 +140,8 @@ void Simulation<Dim>::save_checkpoint(std::ostream& out) {
     w.value<std::uint8_t>(body.stopped);
     w.value(body.fluid_force);
     w.value(body.fluid_torque);
+    w.value(body.acceleration);
+    w.value(body.angular_acceleration);
     if (body.coupled()) w.array(bullet_->raw_state(body.bullet_index));
   }
   if (!out) throw SimulationError("cannot write the checkpoint");
@@ -189,6 +192,8 @@ void Simulation<Dim>::load_checkpoint(std::istream& in, const std::string& sourc
     body.stopped = r.value<std::uint8_t>() != 0;
     body.fluid_force = r.value<Vec<2>>();
     body.fluid_torque = r.value<double>();
+    body.acceleration = r.value<Vec<2>>();
+    body.angular_acceleration = r.value<double>();
     if (body.coupled()) bullet_->set_raw_state(body.bullet_index, r.array<double>(bodies::BulletWorld::raw_state_size));
   }
   rebuild_neighbours();  // already in cell order: the same list as the run that saved it

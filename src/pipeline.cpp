@@ -47,6 +47,9 @@ std::vector<PipelinePass> Simulation<Dim>::pipeline() const {
   out.push_back({pass::neighbours, "cell-sorted Verlet list (support + " + number(neighbours_.skin()) +
                                        " m skin), rebuilt when a particle may have moved half the skin"});
   out.push_back({pass::equation_of_state, "Tait, gamma = " + number(eos_.gamma)});
+  if (settings_.boundary_pressure == boundaries::BoundaryPressure::extrapolated)
+    out.push_back({pass::boundary_pressure, std::string("extrapolated from the fluid (Adami et al. 2012)") +
+                                                (bodies_.empty() ? "" : ", with the bodies' accelerations")});
   if (settings_.mirrored_wall_velocity) out.push_back({pass::wall_velocity, "mirrored through the walls"});
   if (passes.matrices_first) out.push_back({pass::correction_matrices, kernel});
   if (passes.viscous_stress)

@@ -315,6 +315,11 @@ void Simulation<Dim>::move_bodies(double dt, BodyStage stage) {
       for (auto& body : bodies_)
         if (body.coupled()) body.state = bullet_->state(body.bullet_index);
     }
+    if (stage == BodyStage::final && dt > 0.0)
+      for (auto& body : bodies_) {
+        body.acceleration = (body.state.velocity - body.start.velocity) / dt;
+        body.angular_acceleration = (body.state.angular_velocity - body.start.angular_velocity) / dt;
+      }
     bodies::place_body_particles(bodies_, particles_.id, particles_.kind, particles_.position, particles_.velocity);
   });
 }
@@ -375,6 +380,8 @@ void Simulation<Dim>::compute_rates() {
   timers_.time(pass::equation_of_state, [&] {
     fluid::apply_equation_of_state(eos_, particles_.density, particles_.pressure, particles_.sound_speed);
   });
+  if (settings_.boundary_pressure == boundaries::BoundaryPressure::extrapolated)
+    timers_.time(pass::boundary_pressure, [&] { extrapolate_boundary_pressure(); });
   const RatePasses passes = rate_passes();
   const std::span<const Vec<Dim>> viscous_velocity = velocity_seen_by_viscosity();
   const auto* sps = std::get_if<fluid::LaminarSpsViscosity>(&viscosity_);
@@ -424,6 +431,24 @@ void Simulation<Dim>::compute_rates() {
                               bodies_);
     });
   ++rate_evaluations_;
+}
+
+// Wall and body particles take the pressure of the fluid beside them (Adami et al. 2012), with
+// the body particles' rigid-body accelerations when there are bodies.
+template <int Dim>
+void Simulation<Dim>::extrapolate_boundary_pressure() {
+  std::span<const Vec<Dim>> acceleration;
+  if (!bodies_.empty()) {
+    boundary_acceleration_.resize(particles_.size());
+    bodies::body_particle_accelerations(bodies_, particles_.id, particles_.kind, particles_.position,
+                                        boundary_acceleration_);
+    acceleration = boundary_acceleration_;
+  }
+  std::visit([&](const auto& kernel, const auto& space) {
+    boundaries::extrapolate_boundary_pressure<Dim>(kernel, space, neighbours_, eos_, settings_.gravity,
+                                                   particles_.position, particles_.kind, acceleration,
+                                                   particles_.density, particles_.pressure, particles_.sound_speed);
+  }, kernel_, space_);
 }
 
 // Serial: a formula object holds its variables, so it is evaluated by one thread.

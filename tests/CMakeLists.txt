@@ -21,6 +21,7 @@ impulse_test(momentum_test unit invariants/momentum_test.cpp)
 impulse_test(threads_test unit invariants/threads_test.cpp)
 impulse_test(checkpoint_test unit unit/checkpoint_test.cpp)
 impulse_test(wall_leaks_test unit unit/wall_leaks_test.cpp)
+impulse_test(boundary_pressure_test unit unit/boundary_pressure_test.cpp)
 impulse_test(scenes_test unit smoke/scenes_test.cpp)
 
 # The command-line program: bad input is one clear message and a non-zero exit code.

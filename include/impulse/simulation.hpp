@@ -31,6 +31,7 @@ namespace pass {
 inline constexpr const char* neighbours = "neighbours";
 inline constexpr const char* equation_of_state = "equation of state";
 inline constexpr const char* wall_velocity = "wall velocity";
+inline constexpr const char* boundary_pressure = "boundary pressure";
 inline constexpr const char* correction_matrices = "Bonet-Lok matrices";
 inline constexpr const char* viscous_stress = "viscous stress";
 inline constexpr const char* corrected_viscous_stress = "Bonet-Lok + viscous stress";
@@ -120,6 +121,7 @@ class Simulation {
   std::int64_t compute_velocity_gradient(std::span<const Vec<Dim>> velocity, bool corrected);
   void add_body_force();
   std::span<const Vec<Dim>> velocity_seen_by_viscosity();
+  void extrapolate_boundary_pressure();
   double next_time_step() const;
   void advance_predictor_corrector(double dt);
   void advance_verlet(integrators::Verlet<Dim>& verlet, double dt);
@@ -156,6 +158,7 @@ class Simulation {
   std::vector<double> formula_arguments_;      // x, y for the body-force formulas
   std::vector<Vec<Dim>> scratch_shift_;        // only with particle shifting
   std::vector<Vec<Dim>> viscous_velocity_;     // only with mirrored walls; else the velocity itself
+  std::vector<Vec<Dim>> boundary_acceleration_;  // only with extrapolated boundary pressure and bodies
   std::vector<Mat<Dim>> correction_matrices_;  // L_a, only with a correction
   std::vector<Mat<Dim>> velocity_gradient_;    // only with SPS (or for vorticity output)
   std::vector<Mat<Dim>> sps_stress_;           // tau/rho, only with SPS

@@ -169,6 +169,21 @@ void place_body_particles(std::span<const Body> bodies, std::span<const std::int
   }
 }
 
+void body_particle_accelerations(std::span<const Body> bodies, std::span<const std::int64_t> id,
+                                 std::span<const Kind> kind, std::span<const Vec<2>> position,
+                                 std::span<Vec<2>> acceleration) {
+  const auto n = static_cast<std::int64_t>(id.size());
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < n; ++i) {
+    acceleration[i].setZero();
+    if (kind[i] != Kind::body) continue;
+    const Body& body = bodies[body_of(bodies, id[i])];
+    const Vec<2> r = position[i] - body.state.centre;
+    const double omega = body.state.angular_velocity;
+    acceleration[i] = body.acceleration + body.angular_acceleration * Vec<2>(-r.y(), r.x()) - omega * omega * r;
+  }
+}
+
 std::size_t fluid_inside(const Body& body, const Shape& shape, std::span<const Vec<2>> position,
                          std::span<const Kind> kind, double depth) {
   std::size_t inside = 0;

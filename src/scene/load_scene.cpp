@@ -352,6 +352,9 @@ Settings<2> parse_scene(const json& scene, const std::string& file) {
   read_time(root, s);
   read_fluid(root, s);
   read_walls(root, s);
+  s.boundary_pressure = root.choice("boundary_pressure", {"dynamic", "extrapolated"}, "dynamic") == "extrapolated"
+                            ? boundaries::BoundaryPressure::extrapolated
+                            : boundaries::BoundaryPressure::dynamic;
   scene::read_bodies(root, s);
   read_output(root, s);
   read_limits(root, s);

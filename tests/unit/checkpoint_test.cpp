@@ -17,7 +17,8 @@ using namespace impulse;
 
 namespace {
 
-Settings<2> restart_scene(const std::string& integrator, const std::string& motion) {
+Settings<2> restart_scene(const std::string& integrator, const std::string& motion, const std::string& water_corner = "[0.3, 0.2]",
+                          const std::string& boundary_pressure = "dynamic") {
   return parse_scene(nlohmann::json::parse(R"({
     "name": "restart",
     "domain": { "min": [0, 0], "max": [0.6, 0.4] },
@@ -28,7 +29,8 @@ Settings<2> restart_scene(const std::string& integrator, const std::string& moti
     "viscosity": { "model": "laminar_sps", "correction": "bonet_lok" },
     "density_filter": { "type": "shepard", "every": 7 },
     "time": { "integrator": ")" + integrator + R"(", "end": 1 },
-    "fluid": [ { "box": { "min": [0, 0], "max": [0.3, 0.2] } } ],
+    "boundary_pressure": ")" + boundary_pressure + R"(",
+    "fluid": [ { "box": { "min": [0, 0], "max": )" + water_corner + R"( } } ],
     "walls": [ { "tank": { "min": [0, 0], "max": [0.6, 0.4] } } ],
     "bodies": [ { "name": "box", "box": { "min": [0.4, 0.25], "max": [0.5, 0.3] }, "motion": )" + motion + R"( } ],
     "output": { "directory": "unused", "interval": 1 }
@@ -80,6 +82,14 @@ TEST(Checkpoint, PredictorCorrectorWithACoupledBodyContinuesBitForBit) {
 
 TEST(Checkpoint, VerletWithAPrescribedBodyContinuesBitForBit) {
   expect_restart_is_exact(restart_scene("verlet", R"({ "type": "velocity", "velocity": ["0.1*t", -0.5] })"), 45, 40);
+}
+
+// Extrapolated boundary pressure reads the bodies' last-step accelerations: a box in the water,
+// accelerating sideways, continues bit for bit only if the checkpoint carries them.
+TEST(Checkpoint, ExtrapolatedBoundaryPressureWithAnAcceleratingBodyContinuesBitForBit) {
+  expect_restart_is_exact(restart_scene("predictor_corrector", R"({ "type": "velocity", "velocity": ["-20*t", 0] })",
+                                        "[0.6, 0.28]", "extrapolated"),
+                          30, 30);
 }
 
 TEST(Checkpoint, AnotherScenesCheckpointIsRefused) {

@@ -1,7 +1,7 @@
 // The paper's impulsive-wave cases (Sec. 5) at resolutions that fit the test budget, against
 // experiment and theory:
 // - half-buoyant cylinder, two-way coupled at the paper's dp: penetration against Greenhow & Lin's
-//   experiment over its time span (within 0.15 D; the 0.1 D target is not met, see below), and no
+//   experiment over its time span within 0.1 D, and no
 //   fluid particle inside the cylinder;
 // - Scott Russell generator, prescribed: the wave it makes travels with the solitary-wave
 //   celerity sqrt(g (D + a)) of its measured amplitude, within 10 %;
@@ -77,11 +77,10 @@ TEST(CylinderEntry, CoupledPenetrationFollowsTheExperiment) {
   std::printf("dp = %.3f m (%zu particles): impact at t = %.5f s, largest |penetration - experiment| = %.3f D, "
               "at most %zu fluid particles inside the cylinder\n",
               dp, sim.particles().size(), impact, worst / diameter, most_inside);
-  // The target is 0.1 D; it is not met yet. The cylinder penetrates too slowly, by an error that
-  // halves with dp (measured: 0.268 D at dp = 0.01 m, 0.130 D at dp = 0.005 m, the same for artificial
-  // alpha = 0.01 to 0.05): the dynamic boundary particles make the body act larger than it is
-  // (docs/validation.md). The bound asserted is the measured value's, 0.15 D, so a regression fails.
-  EXPECT_LT(worst, 0.15 * diameter);
+  // The target, 0.1 D. The scene extrapolates the boundary pressure from the fluid; with
+  // dynamic boundary particles the cylinder acts larger than it is and penetrates too slowly
+  // (0.130 D here, 0.268 D at dp = 0.01 m; docs/validation.md).
+  EXPECT_LT(worst, 0.1 * diameter);
   EXPECT_EQ(most_inside, 0u);
   EXPECT_EQ(sim.fluid_inside_walls(), 0u);
 }

@@ -33,6 +33,10 @@ struct Body {
   double circle_radius = 0.0;             // circles: their extent is exact, not the outline's
   Vec<2> fluid_force = Vec<2>::Zero();    // N per metre of depth
   double fluid_torque = 0.0;              // N m per metre of depth, about the centre
+  // The last step's mean accelerations, (v^{n+1} - v^n) / dt: what extrapolated boundary
+  // pressure uses as the body's acceleration at the coming rate evaluations.
+  Vec<2> acceleration = Vec<2>::Zero();   // of the centre, m/s^2
+  double angular_acceleration = 0.0;      // rad/s^2
   bool stopped = false;
   int bullet_index = -1;                  // coupled bodies only
 
@@ -61,6 +65,13 @@ int body_of(std::span<const Body> bodies, std::int64_t id);
 // Pass: body particles take x = c + R x0 and v = v_c + omega x (x - c) from their body's state.
 void place_body_particles(std::span<const Body> bodies, std::span<const std::int64_t> id,
                           std::span<const Kind> kind, std::span<Vec<2>> position, std::span<Vec<2>> velocity);
+
+// Pass: the acceleration of every particle as a point of its rigid body,
+//   a = a_c + alpha x (x - c) - omega^2 (x - c),
+// from the body's last-step accelerations; zero for walls and fluid.
+void body_particle_accelerations(std::span<const Body> bodies, std::span<const std::int64_t> id,
+                                 std::span<const Kind> kind, std::span<const Vec<2>> position,
+                                 std::span<Vec<2>> acceleration);
 
 // Pass: the fluid's force and torque on every body, sum_a m_a a_a over its particles, a_a the
 // acceleration its fluid neighbours give it (the same pair terms the fluid feels, so action

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "impulse/bodies/body.hpp"
+#include "impulse/boundaries/pressure_extrapolation.hpp"
 #include "impulse/fluid/bonet_lok.hpp"
 #include "impulse/fluid/density_filter.hpp"
 #include "impulse/fluid/viscosity.hpp"
@@ -111,6 +112,9 @@ struct Settings {
   double kinematic_viscosity = 1e-6;      // nu0, m^2/s (laminar, laminar_sps)
   fluid::LaminarForm laminar_form = fluid::LaminarForm::lo_shao;
   bool mirrored_wall_velocity = false;    // laminar models: Adami et al. (2012) no-slip walls
+  // How wall and body particles get their pressure: the continuity equation (dynamic, Crespo et
+  // al. 2007) or extrapolation from the fluid (Adami et al. 2012).
+  boundaries::BoundaryPressure boundary_pressure = boundaries::BoundaryPressure::dynamic;
   fluid::SpsConstants sps;                // laminar_sps; filter width defaults to dp
   fluid::CorrectionMode correction = fluid::CorrectionMode::none;
   double correction_min_reciprocal_condition = 0.1;  // Bonet-Lok fallback criterion
