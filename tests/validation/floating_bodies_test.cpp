@@ -1,7 +1,7 @@
 // Two-way coupling against Archimedes: boxes of 500 and 800 kg/m^3 released in still water
 // settle to the draft that carries their weight, (rho_body / rho_water) x height, within 5 %;
-// a dense cylinder sinks and comes to rest on the bottom without entering it. No fluid
-// particle ends inside a body.
+// a dense cylinder sinks and comes to rest on the bottom without entering it; a fixed box held
+// under water feels rho0 g V with either boundary pressure. No fluid particle ends inside a body.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -97,4 +97,34 @@ TEST(FloatingBodies, DenseCylinderSinksAndRestsOnTheBottom) {
   EXPECT_GT(lowest_body_particle, 0.4 * dp);  // its first ring, dp/2 inside, never went through the floor
   EXPECT_EQ(bodies::fluid_inside(cylinder, settings.bodies[0].shape, sim.particles().position, sim.particles().kind), 0u);
   EXPECT_EQ(sim.fluid_inside_walls(), 0u);
+}
+
+// A fixed box 0.2 m x 0.15 m held under still water feels the buoyancy rho0 g V within 2 % (mean
+// over 0.3-0.6 s, sampled every step), with dynamic and with extrapolated boundary pressure.
+// Measured at dp = 0.0125 m: +0.50 % dynamic, +0.52 % extrapolated (at dp = 0.02 m both are 6-8 %
+// high: the box is then only 7.5 spacings tall).
+TEST(FloatingBodies, SubmergedFixedBoxFeelsArchimedesBuoyancy) {
+  for (const char* boundary : {"dynamic", "extrapolated"}) {
+    const auto settings = load_scene(
+        IMPULSE_SOURCE_DIR "/scenes/still_water_2d.json",
+        {"/particle_spacing=0.0125", "/time/end=0.6", std::string("/boundary_pressure=\"") + boundary + "\"",
+         R"(/bodies=[{"name":"box","box":{"min":[0.4,0.15],"max":[0.6,0.3]},"motion":{"type":"fixed"}}])"});
+    Simulation<2> sim(settings);
+    double force_sum = 0.0;
+    int samples = 0;
+    while (sim.time() < 0.6) {
+      sim.step();
+      if (sim.time() < 0.3) continue;
+      force_sum += sim.bodies()[0].fluid_force.y();
+      ++samples;
+    }
+    const double buoyancy = 1000.0 * 9.81 * 0.2 * 0.15, force = force_sum / samples;
+    std::printf("submerged fixed box, %s boundary pressure, dp = 0.0125 m: mean vertical fluid force %.2f N/m, "
+                "rho0 g V = %.2f N/m (%+.2f %%), %zu fluid particles inside\n",
+                boundary, force, buoyancy, 100.0 * (force / buoyancy - 1.0),
+                bodies::fluid_inside(sim.bodies()[0], settings.bodies[0].shape, sim.particles().position,
+                                     sim.particles().kind));
+    EXPECT_NEAR(force / buoyancy, 1.0, 0.02) << boundary;
+    EXPECT_EQ(sim.fluid_inside_walls(), 0u);
+  }
 }
