@@ -4,7 +4,8 @@
 //   clocks  time, last dt, steps, removed, rate evaluations, correction fallbacks
 //   particles  every array of the ParticleSet, and the last accelerations (they bound the next
 //           neighbour-list displacement)
-//   integrator  Verlet's phi^{n-1} and step count (the predictor-corrector keeps none)
+//   integrator  which one; Verlet's phi^{n-1} and step count (the others keep none: the
+//           kick-drift-kick scheme re-evaluates its rates at the first step after a restart)
 //   bodies  each body's state, start state, stop flag, load and last-step accelerations;
 //           Bullet's raw state if coupled
 #include <cstring>
@@ -126,7 +127,7 @@ void Simulation<Dim>::save_checkpoint(std::ostream& out) {
   acceleration.resize(particles_.size(), Vec<Dim>::Zero());
   w.array(acceleration);
   const auto* verlet = std::get_if<integrators::Verlet<Dim>>(&integrator_);
-  w.value<std::uint8_t>(verlet != nullptr);
+  w.value<std::uint8_t>(static_cast<std::uint8_t>(integrator_.index()));
   if (verlet) {
     const auto state = verlet->state();
     w.value(state.steps);
@@ -175,9 +176,9 @@ void Simulation<Dim>::load_checkpoint(std::istream& in, const std::string& sourc
   particles_.kind = r.array<Kind>(n);
   particles_.id = r.array<std::int64_t>(n);
   acceleration_ = r.array<Vec<Dim>>(n);
-  const bool has_verlet = r.value<std::uint8_t>() != 0;
+  if (r.value<std::uint8_t>() != integrator_.index()) r.fail("another integrator");
   auto* verlet = std::get_if<integrators::Verlet<Dim>>(&integrator_);
-  if (has_verlet != (verlet != nullptr)) r.fail("another integrator");
+  rates_current_ = false;  // kick-drift-kick re-evaluates its rates at the restart's first step
   if (verlet) {
     typename integrators::Verlet<Dim>::State state;
     state.steps = r.value<std::int64_t>();

@@ -62,9 +62,13 @@ std::vector<PipelinePass> Simulation<Dim>::pipeline() const {
   if (settings_.body_force[0]) out.push_back({pass::body_force, "formulas of x, y"});
   std::size_t coupled = 0;
   for (const auto& body : bodies_) coupled += body.coupled() ? 1 : 0;
-  out.push_back({pass::integration, name_of(integrator_) + " (" +
-                                        (std::holds_alternative<integrators::Verlet<Dim>>(integrator_) ? "one" : "two") +
-                                        " rate evaluations a step)"});
+  const bool kick_drift_kick = std::holds_alternative<integrators::KickDriftKick>(integrator_);
+  if (kick_drift_kick) out.push_back({pass::continuity, kernel + ", " + name_of(diffusion_) + ", at the half step"});
+  out.push_back({pass::integration,
+                 name_of(integrator_) + (kick_drift_kick ? " (one momentum and one continuity sweep a step)"
+                                         : std::holds_alternative<integrators::Verlet<Dim>>(integrator_)
+                                             ? " (one rate evaluation a step)"
+                                             : " (two rate evaluations a step)")});
   if (!bodies_.empty())
     out.push_back({pass::bodies, std::to_string(bodies_.size() - coupled) + " prescribed, " + std::to_string(coupled) +
                                      " coupled" + (bullet_ ? " (one Bullet world)" : " (no Bullet world)")});

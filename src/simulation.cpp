@@ -56,8 +56,10 @@ fluid::AnyDensityFilter make_density_filter(const Settings<2>& s) {
 }
 
 template <int Dim>
-std::variant<integrators::PredictorCorrector, integrators::Verlet<Dim>> make_integrator(const Settings<Dim>& s) {
+std::variant<integrators::PredictorCorrector, integrators::Verlet<Dim>, integrators::KickDriftKick> make_integrator(
+    const Settings<Dim>& s) {
   if (s.integrator == IntegratorType::verlet) return integrators::Verlet<Dim>(s.verlet_euler_every);
+  if (s.integrator == IntegratorType::kick_drift_kick) return integrators::KickDriftKick{};
   return integrators::PredictorCorrector{};
 }
 
@@ -247,18 +249,21 @@ void Simulation<Dim>::step() {
   timers_.time(pass::neighbours, [&] { refresh_neighbours(); });
   step_start_.save(particles_);
   for (auto& body : bodies_) body.start = body.state;
-  compute_rates();  // rates at t^n (and the fluid's load on the bodies)
+  if (!rates_current_) compute_rates();  // rates at t^n (and the fluid's load on the bodies)
   const double dt = next_time_step();
   std::visit(overloaded{[&](integrators::PredictorCorrector&) { advance_predictor_corrector(dt); },
-                        [&](integrators::Verlet<Dim>& verlet) { advance_verlet(verlet, dt); }},
+                        [&](integrators::Verlet<Dim>& verlet) { advance_verlet(verlet, dt); },
+                        [&](integrators::KickDriftKick&) { advance_kick_drift_kick(dt); }},
              integrator_);
   check_health(dt);  // rolls back and throws on NaN or density out of band
   time_ += dt;
   last_dt_ = dt;
   ++steps_;
   for (auto& body : bodies_) bodies::apply_stop_condition(body, time_);
-  timers_.time(pass::density_filter, [&] { filter_density_if_due(); });
+  bool filtered = false;
+  timers_.time(pass::density_filter, [&] { filtered = filter_density_if_due(); });
   if (settings_.particle_shifting > 0.0) timers_.time(pass::particle_shifting, [&] { shift_particles(dt); });
+  if (filtered || settings_.particle_shifting > 0.0) rates_current_ = false;
   timers_.time(pass::removal, [&] { remove_escaped_particles(); });
 }
 
@@ -280,6 +285,31 @@ void Simulation<Dim>::advance_predictor_corrector(double dt) {
     wrap_periodic_positions();
   });
   move_bodies(dt, BodyStage::final);  // with the load at t^{n+1/2}, as the fluid's corrector
+}
+
+// Kick, drift half, continuity at the half step, drift half, then the momentum sweep at the end
+// of the step, whose accelerations finish this step and start the next (integrators/kick_drift_kick.hpp).
+// The bodies move with the load of the step's start: half a step (explicit estimate) before the
+// continuity sweep, the full step (Bullet) before the momentum sweep.
+template <int Dim>
+void Simulation<Dim>::advance_kick_drift_kick(double dt) {
+  using integrators::KickDriftKick;
+  timers_.time(pass::integration, [&] {
+    KickDriftKick::kick_and_drift<Dim>(particles_.kind, acceleration_, dt, particles_.position, particles_.velocity);
+    wrap_periodic_positions();
+  });
+  move_bodies(0.5 * dt, BodyStage::predictor);
+  compute_density_rate();
+  timers_.time(pass::integration, [&] {
+    KickDriftKick::density_and_drift<Dim>(particles_.kind, density_rate_, dt, particles_.density, particles_.position,
+                                          particles_.velocity);
+    boundaries::clamp_wall_density(particles_.kind, eos_.reference_density, particles_.density);
+    wrap_periodic_positions();
+  });
+  move_bodies(dt, BodyStage::final);
+  compute_rates();  // a^{n+1} with v^{n+1/2}, and the fluid's load on the bodies
+  timers_.time(pass::integration, [&] { KickDriftKick::kick<Dim>(particles_.kind, acceleration_, dt, particles_.velocity); });
+  rates_current_ = true;
 }
 
 template <int Dim>
@@ -367,6 +397,10 @@ template <int Dim>
 void Simulation<Dim>::permute(std::span<const std::uint32_t> order) {
   particles_.permute(order);
   if (auto* verlet = std::get_if<integrators::Verlet<Dim>>(&integrator_)) verlet->permute(order);
+  if (rates_current_) {  // kick-drift-kick carries the accelerations (and the time-step signal) into the next step
+    ParticleSet<Dim>::apply(acceleration_, order);
+    ParticleSet<Dim>::apply(viscous_signal_, order);
+  }
 }
 
 // Equation of state, then what the pair pass needs beyond the particle state (only what the
@@ -451,6 +485,19 @@ void Simulation<Dim>::extrapolate_boundary_pressure() {
   }, kernel_, space_);
 }
 
+// The continuity sweep of the kick-drift-kick scheme: the density rate at the half step.
+template <int Dim>
+void Simulation<Dim>::compute_density_rate() {
+  density_rate_.resize(particles_.size());
+  timers_.time(pass::continuity, [&] {
+    const fluid::RatesInput<Dim> in{particles_.position, particles_.velocity, particles_.density, particles_.pressure,
+                                    particles_.sound_speed, particles_.mass, particles_.kind, particles_.velocity};
+    std::visit([&](const auto& kernel, const auto& space, const auto& diffusion) {
+      fluid::continuity<Dim>(kernel, space, neighbours_, in, density_rate_, diffusion);
+    }, kernel_, space_, diffusion_);
+  });
+}
+
 // Serial: a formula object holds its variables, so it is evaluated by one thread.
 template <int Dim>
 void Simulation<Dim>::add_body_force() {
@@ -526,15 +573,16 @@ double Simulation<Dim>::next_time_step() const {
 }
 
 template <int Dim>
-void Simulation<Dim>::filter_density_if_due() {
+bool Simulation<Dim>::filter_density_if_due() {
   const auto* shepard = std::get_if<fluid::ShepardFilter>(&density_filter_);
-  if (!shepard || steps_ % shepard->every != 0) return;
+  if (!shepard || steps_ % shepard->every != 0) return false;
   scratch_.resize(particles_.size());
   std::visit([&](const auto& kernel, const auto& space) {
     fluid::shepard_filter<Dim>(kernel, space, neighbours_, particles_.position, particles_.mass, particles_.kind,
                                particles_.density, scratch_);
   }, kernel_, space_);
   particles_.density.swap(scratch_);
+  return true;
 }
 
 template <int Dim>

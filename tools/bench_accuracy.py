@@ -18,7 +18,10 @@ Cases and their error against the reference (the data in tests/data, provenance 
 Variants: default (the scene's own methods), quadratic (kernel), laminar_sps (viscosity),
 laminar_sps_corrected (laminar + SPS with the Bonet-Lok correction), pc_cfl_0.4 (the predictor-corrector
 at CFL 0.4, the largest stable step of the stability maps), pc_cfl_0.4_c0_x0.75 (the same with three
-quarters of the scene's speed of sound: fewer steps, where the margins of docs/stability.md allow it).
+quarters of the scene's speed of sound: fewer steps, where the margins of docs/stability.md allow it),
+kdk_cfl_0.6 (the kick-drift-kick leapfrog at CFL 0.6: one momentum and one continuity sweep a step) and
+kdk_cfl_0.6_c0_x0.75 (the same with three quarters of the speed of sound), kdk_cfl_0.8 and kdk_cfl_1.0
+(larger steps, with a neighbour-list skin of 0.8 h instead of 0.25 h), kdk_cfl_1.0_c0_x0.75.
 Spacings: the scene's dp times 2, sqrt(2) and 1 (the finest is the shipped scene); --max-particles
 skips a run whose particle count (from `impulse check`) is larger.
 
@@ -72,6 +75,11 @@ VARIANTS = {
                               '"correction": "bonet_lok"}'],
     "pc_cfl_0.4": ['/time={"integrator": "predictor_corrector", "cfl": 0.4, "end": END}'],
     "pc_cfl_0.4_c0_x0.75": ['/time={"integrator": "predictor_corrector", "cfl": 0.4, "end": END}', "C0_X0.75"],
+    "kdk_cfl_0.6": ['/time={"integrator": "kick_drift_kick", "cfl": 0.6, "end": END}'],
+    "kdk_cfl_0.6_c0_x0.75": ['/time={"integrator": "kick_drift_kick", "cfl": 0.6, "end": END}', "C0_X0.75"],
+    "kdk_cfl_0.8": ['/time={"integrator": "kick_drift_kick", "cfl": 0.8, "end": END}', "SKIN_0.8"],
+    "kdk_cfl_1.0": ['/time={"integrator": "kick_drift_kick", "cfl": 1.0, "end": END}', "SKIN_0.8"],
+    "kdk_cfl_1.0_c0_x0.75": ['/time={"integrator": "kick_drift_kick", "cfl": 1.0, "end": END}', "SKIN_0.8", "C0_X0.75"],
 }
 
 
@@ -83,6 +91,10 @@ def overrides_of(case, variant, factor):
         if o == "C0_X0.75":  # three quarters of the scene's speed of sound
             with open(os.path.join(ROOT, "scenes", spec["scene"] + ".json")) as f:
                 out.append(stress_stability.scaled_sound_speed(json.load(f), 0.75))
+        elif o == "SKIN_0.8":  # a neighbour-list skin of 0.8 h: the larger steps would rebuild it every step
+            with open(os.path.join(ROOT, "scenes", spec["scene"] + ".json")) as f:
+                has_limits = "limits" in json.load(f)
+            out.append("/limits/neighbour_skin=0.8" if has_limits else '/limits={"neighbour_skin": 0.8}')
         else:
             out.append(o.replace("END", str(spec["end"])))
     return out

@@ -16,6 +16,7 @@
 #include "impulse/fluid/density_filter.hpp"
 #include "impulse/fluid/eos_tait.hpp"
 #include "impulse/fluid/viscosity.hpp"
+#include "impulse/integrators/kick_drift_kick.hpp"
 #include "impulse/integrators/predictor_corrector.hpp"
 #include "impulse/integrators/verlet.hpp"
 #include "impulse/kernels.hpp"
@@ -36,6 +37,7 @@ inline constexpr const char* correction_matrices = "Bonet-Lok matrices";
 inline constexpr const char* viscous_stress = "viscous stress";
 inline constexpr const char* corrected_viscous_stress = "Bonet-Lok + viscous stress";
 inline constexpr const char* rates = "density rate + forces";
+inline constexpr const char* continuity = "density rate";
 inline constexpr const char* corrected_rates = "density rate + forces (with Bonet-Lok)";
 inline constexpr const char* body_force = "body force";
 inline constexpr const char* bodies = "bodies";
@@ -100,7 +102,8 @@ class Simulation {
   void load_checkpoint(std::istream& in, const std::string& source);
 
  private:
-  using Integrator = std::variant<integrators::PredictorCorrector, integrators::Verlet<Dim>>;
+  using Integrator =
+      std::variant<integrators::PredictorCorrector, integrators::Verlet<Dim>, integrators::KickDriftKick>;
   using Correction = std::variant<fluid::NoCorrection, fluid::CorrectViscous, fluid::CorrectAll>;
   using Space = std::variant<boundaries::OpenSpace<Dim>, boundaries::PeriodicSpace<Dim>>;
   using Diffusion = fluid::AnyDensityDiffusion;
@@ -125,7 +128,9 @@ class Simulation {
   double next_time_step() const;
   void advance_predictor_corrector(double dt);
   void advance_verlet(integrators::Verlet<Dim>& verlet, double dt);
-  void filter_density_if_due();
+  void advance_kick_drift_kick(double dt);
+  void compute_density_rate();
+  bool filter_density_if_due();  // true when it filtered
   void shift_particles(double dt);
   void remove_escaped_particles();
   void check_health(double dt);
@@ -153,6 +158,9 @@ class Simulation {
   Snapshot<Dim> step_start_;
   std::vector<double> density_rate_;
   std::vector<Vec<Dim>> acceleration_;
+  // Kick-drift-kick: the rates of the last step's end are those of this step's start, unless
+  // something changed the particles since (filter, shifting, a restart).
+  bool rates_current_ = false;
   std::vector<double> viscous_signal_;
   std::vector<double> scratch_;
   std::vector<double> formula_arguments_;      // x, y for the body-force formulas

@@ -161,8 +161,11 @@ void read_density_filter(JsonObject& root, Settings<Dim>& s) {
 
 void read_time(JsonObject& root, Settings<Dim>& s) {
   JsonObject t = root.object("time");
-  const std::string integrator = t.choice("integrator", {"predictor_corrector", "verlet"}, "predictor_corrector");
-  s.integrator = integrator == "verlet" ? IntegratorType::verlet : IntegratorType::predictor_corrector;
+  const std::string integrator =
+      t.choice("integrator", {"predictor_corrector", "verlet", "kick_drift_kick"}, "predictor_corrector");
+  s.integrator = integrator == "verlet"            ? IntegratorType::verlet
+                 : integrator == "kick_drift_kick" ? IntegratorType::kick_drift_kick
+                                                   : IntegratorType::predictor_corrector;
   s.cfl = t.positive("cfl", 0.2);
   if (s.cfl > 1.0) t.fail("cfl", "expected a CFL number in (0, 1], found " + describe(t.at("cfl")));
   if (t.has("fixed_dt")) s.fixed_time_step = t.positive("fixed_dt");

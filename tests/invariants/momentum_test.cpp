@@ -1,5 +1,5 @@
 // Without gravity or walls, the pair forces are antisymmetric: total linear momentum of two
-// colliding blocks of fluid is conserved to round-off, for both integrators and all kernels.
+// colliding blocks of fluid is conserved to round-off, for every integrator and kernel.
 #include <gtest/gtest.h>
 
 #include "impulse/diagnostics/conservation.hpp"
@@ -49,7 +49,9 @@ TEST_P(Momentum, IsConservedToRoundOff) {
   // O(dt^2) change per step (dt^2/2 sum m v x a), measured here at 1.6e-3 to 2.8e-3 kg m^2/s
   // against L = -0.1 after 150 steps.
   const double change = after.angular_momentum - before.angular_momentum;
-  if (integrator == "predictor_corrector")
+  // The kick-drift-kick leapfrog conserves it exactly as well: each kick adds dt/2 sum m x x a = 0
+  // with a central at the same x, each drift dt sum m v x v = 0.
+  if (integrator == "predictor_corrector" || integrator == "kick_drift_kick")
     EXPECT_LT(std::abs(change), 1e-13 * scale);
   else
     EXPECT_LT(std::abs(change), 5e-3);
@@ -57,4 +59,4 @@ TEST_P(Momentum, IsConservedToRoundOff) {
 
 INSTANTIATE_TEST_SUITE_P(KernelsAndIntegrators, Momentum,
                          ::testing::Combine(::testing::Values("quadratic", "cubic_spline", "wendland_c2"),
-                                            ::testing::Values("predictor_corrector", "verlet")));
+                                            ::testing::Values("predictor_corrector", "verlet", "kick_drift_kick")));

@@ -41,13 +41,13 @@ double rms_relative(const FrontHistory& sim, const std::vector<double>& T, const
   return std::sqrt(sum / static_cast<double>(T.size()));
 }
 
-}  // namespace
-
-TEST(DamBreak, SurgeFrontAgainstMartinMoyce) {
+// The scene's surge front at dp = a/30, with its own integrator or with `time` replaced.
+void expect_front_follows_martin_moyce(const std::string& time_override) {
   const double a = 0.05715;
   const double dp = a / 30.0;
-  const auto settings = load_scene(IMPULSE_SOURCE_DIR "/scenes/dam_break_2d.json",
-                                   {"/particle_spacing=" + std::to_string(dp), "/time/end=0.17"});
+  std::vector<std::string> overrides{"/particle_spacing=" + std::to_string(dp), "/time/end=0.17"};
+  if (!time_override.empty()) overrides = {"/particle_spacing=" + std::to_string(dp), "/time=" + time_override};
+  const auto settings = load_scene(IMPULSE_SOURCE_DIR "/scenes/dam_break_2d.json", overrides);
   Simulation<2> sim(settings);
   const double time_scale = std::sqrt(2.0 * 9.81 / a);
   FrontHistory front;
@@ -79,9 +79,10 @@ TEST(DamBreak, SurgeFrontAgainstMartinMoyce) {
     const double e = rms_relative(front, T, Z, shift);
     if (e < best) best = e, best_shift = shift;
   }
-  std::printf("dam break, dp = a/30 (%zu fluid particles), %lld steps: front RMS relative error %.2f %% raw, "
+  std::printf("dam break, dp = a/30 (%zu fluid particles), %s, %lld steps: front RMS relative error %.2f %% raw, "
               "%.2f %% after shifting the experiment by dT = %.3f\n",
-              sim.particles().count(Kind::fluid), static_cast<long long>(sim.step_count()), 100 * raw, 100 * best,
+              sim.particles().count(Kind::fluid), time_override.empty() ? "the scene's integrator" : time_override.c_str(),
+              static_cast<long long>(sim.step_count()), 100 * raw, 100 * best,
               best_shift);
   for (std::size_t k = 0; k < T.size(); ++k)
     std::printf("  T = %.3f  Z_exp = %.3f  Z_sim = %.3f  Z_sim(T - dT) = %.3f\n", T[k], Z[k], front.at(T[k]),
@@ -90,4 +91,14 @@ TEST(DamBreak, SurgeFrontAgainstMartinMoyce) {
   EXPECT_EQ(sim.fluid_inside_walls(), 0u);
   EXPECT_LE(raw, 0.20);
   EXPECT_LE(best, 0.03);
+}
+
+}  // namespace
+
+TEST(DamBreak, SurgeFrontAgainstMartinMoyce) { expect_front_follows_martin_moyce(""); }
+
+// The kick-drift-kick leapfrog at CFL 0.8, four times the scene's predictor-corrector step: the
+// same bounds.
+TEST(DamBreak, SurgeFrontWithTheKickDriftKickSchemeAtCfl08) {
+  expect_front_follows_martin_moyce(R"({"integrator": "kick_drift_kick", "cfl": 0.8, "end": 0.17})");
 }

@@ -12,10 +12,13 @@
 
 using namespace impulse;
 
-TEST(StillWater, StaysAtRestWithHydrostaticPressure) {
+namespace {
+
+void expect_still_water_at_rest(const std::string& time_override) {
   const double depth = 0.5, dp = 0.02, g = 9.81;
-  Simulation<2> sim(load_scene(IMPULSE_SOURCE_DIR "/scenes/still_water_2d.json",
-                               {"/particle_spacing=" + std::to_string(dp)}));
+  std::vector<std::string> overrides{"/particle_spacing=" + std::to_string(dp)};
+  if (!time_override.empty()) overrides.push_back("/time=" + time_override);
+  Simulation<2> sim(load_scene(IMPULSE_SOURCE_DIR "/scenes/still_water_2d.json", overrides));
   const std::size_t fluid_at_start = sim.particles().count(Kind::fluid);
   while (sim.time() < 2.0) sim.step();
 
@@ -34,9 +37,10 @@ TEST(StillWater, StaysAtRestWithHydrostaticPressure) {
     ++bottom;
   }
   const double relative = (bottom_pressure - bottom_expected) / bottom_expected;
-  std::printf("still water, dp = %.3f m (%zu fluid particles), %lld steps to t = %.3f s: max speed %.3e m/s "
+  std::printf("still water, %s, dp = %.3f m (%zu fluid particles), %lld steps to t = %.3f s: max speed %.3e m/s "
               "(%.2f %% of sqrt(g d)), bottom-row pressure %.1f Pa vs hydrostatic %.1f Pa (%+.2f %%), %d particles\n",
-              dp, fluid_at_start, static_cast<long long>(sim.step_count()), sim.time(), max_speed,
+              time_override.empty() ? "the scene's integrator" : time_override.c_str(), dp, fluid_at_start,
+              static_cast<long long>(sim.step_count()), sim.time(), max_speed,
               100 * max_speed / std::sqrt(g * depth), bottom_pressure / bottom, bottom_expected / bottom,
               100 * relative, bottom);
   EXPECT_EQ(p.count(Kind::fluid), fluid_at_start);
@@ -45,6 +49,15 @@ TEST(StillWater, StaysAtRestWithHydrostaticPressure) {
   EXPECT_GE(bottom, 40);
   EXPECT_LT(max_speed, 0.01 * std::sqrt(g * depth));
   EXPECT_LT(std::abs(relative), 0.03);
+}
+
+}  // namespace
+
+TEST(StillWater, StaysAtRestWithHydrostaticPressure) { expect_still_water_at_rest(""); }
+
+// The kick-drift-kick leapfrog at CFL 1.0, five times the scene's step: the same bounds.
+TEST(StillWater, StaysAtRestWithTheKickDriftKickSchemeAtCfl1) {
+  expect_still_water_at_rest(R"({"integrator": "kick_drift_kick", "cfl": 1.0, "end": 2.0})");
 }
 
 // A long run: 20 s of still water at a coarse resolution. No particle lost or through a wall at

@@ -78,6 +78,38 @@ inline Vec<Dim> viscous_acceleration(const StressViscosity&, const Pair<Dim>& p,
   return p.mass_b * (stress * p.grad_w);
 }
 
+// The continuity equation alone (eq. 6, with the density diffusion term when on), for the
+// integrators that update the density in a sweep of its own: the same pairs and rules as
+// continuity_and_momentum's density rate (boundary particles sum over fluid neighbours only).
+template <int Dim, class Space, class Kernel, class Diffusion = NoDensityDiffusion>
+void continuity(const Kernel& kernel, const Space& space, const NeighbourList<Dim>& neighbours,
+                const RatesInput<Dim>& in, std::span<double> density_rate, const Diffusion& diffusion = {}) {
+  const double support2 = kernel.support_radius() * kernel.support_radius();
+  const double eta2 = 0.01 * kernel.h * kernel.h;
+  const auto n = static_cast<std::int64_t>(in.position.size());
+#pragma omp parallel for schedule(static)
+  for (std::int64_t a = 0; a < n; ++a) {
+    const bool fluid_a = in.kind[a] == Kind::fluid;
+    const Vec<Dim> v_a = in.velocity[a];
+    const double rho_a = in.density[a];
+    double rate = 0.0;
+    for_each_pair(space, neighbours, in.position, support2, static_cast<std::size_t>(a),
+                  [&](std::uint32_t b, const Vec<Dim>& r_ab, double r2) {
+      const bool fluid_b = in.kind[b] == Kind::fluid;
+      if (!fluid_a && !fluid_b) return;
+      const Vec<Dim> grad = kernel_gradient<Dim>(kernel, r_ab, std::sqrt(r2));
+      const double mass_b = in.mass[b];
+      rate += mass_b * (v_a - in.velocity[b]).dot(grad);
+      if constexpr (Diffusion::enabled)
+        if (fluid_a && fluid_b) {
+          const double rho_b = in.density[b];
+          rate += diffusion.rate(r_ab, grad, 1.0 / (r2 + eta2), rho_a, rho_b, mass_b / rho_b);
+        }
+    });
+    density_rate[a] = rate;
+  }
+}
+
 template <int Dim, class Correction, class Space, class Kernel, class Viscosity,
           class Diffusion = NoDensityDiffusion>
 void continuity_and_momentum(const Kernel& kernel, const Viscosity& viscosity, const Space& space,

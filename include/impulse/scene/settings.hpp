@@ -16,7 +16,7 @@
 
 namespace impulse {
 
-enum class IntegratorType { predictor_corrector, verlet };
+enum class IntegratorType { predictor_corrector, verlet, kick_drift_kick };
 enum class DensityFilterType { none, shepard };
 enum class DensityDiffusionForm { fourtakas, molteni_colagrossi };
 
