@@ -46,6 +46,9 @@ std::vector<PipelinePass> Simulation<Dim>::pipeline() const {
   std::vector<PipelinePass> out;
   out.push_back({pass::neighbours, "cell-sorted Verlet list (support + " + number(neighbours_.skin()) +
                                        " m skin), rebuilt when a particle may have moved half the skin"});
+  // Kick-drift-kick: the continuity sweep at the half step comes before the momentum sweep.
+  const bool kick_drift_kick = std::holds_alternative<integrators::KickDriftKick>(integrator_);
+  if (kick_drift_kick) out.push_back({pass::continuity, kernel + ", " + name_of(diffusion_) + ", at the half step"});
   out.push_back({pass::equation_of_state, "Tait, gamma = " + number(eos_.gamma)});
   if (settings_.boundary_pressure == boundaries::BoundaryPressure::extrapolated)
     out.push_back({pass::boundary_pressure, std::string("extrapolated from the fluid (Adami et al. 2012)") +
@@ -62,8 +65,6 @@ std::vector<PipelinePass> Simulation<Dim>::pipeline() const {
   if (settings_.body_force[0]) out.push_back({pass::body_force, "formulas of x, y"});
   std::size_t coupled = 0;
   for (const auto& body : bodies_) coupled += body.coupled() ? 1 : 0;
-  const bool kick_drift_kick = std::holds_alternative<integrators::KickDriftKick>(integrator_);
-  if (kick_drift_kick) out.push_back({pass::continuity, kernel + ", " + name_of(diffusion_) + ", at the half step"});
   out.push_back({pass::integration,
                  name_of(integrator_) + (kick_drift_kick ? " (one momentum and one continuity sweep a step)"
                                          : std::holds_alternative<integrators::Verlet<Dim>>(integrator_)
