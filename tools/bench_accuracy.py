@@ -87,14 +87,13 @@ def overrides_of(case, variant, factor):
     """The --set values of one run: spacing, end time, the case's own, the variant's."""
     spec = CASES[case]
     out = [f"/particle_spacing={spec['dp'] * factor:.8g}", f"/time/end={spec['end']}"] + spec["set"]
+    with open(os.path.join(ROOT, "scenes", spec["scene"] + ".json")) as f:
+        scene = json.load(f)
     for o in VARIANTS[variant]:
         if o == "C0_X0.75":  # three quarters of the scene's speed of sound
-            with open(os.path.join(ROOT, "scenes", spec["scene"] + ".json")) as f:
-                out.append(stress_stability.scaled_sound_speed(json.load(f), 0.75))
+            out.append(stress_stability.scaled_sound_speed(scene, 0.75))
         elif o == "SKIN_0.8":  # a neighbour-list skin of 0.8 h: the larger steps would rebuild it every step
-            with open(os.path.join(ROOT, "scenes", spec["scene"] + ".json")) as f:
-                has_limits = "limits" in json.load(f)
-            out.append("/limits/neighbour_skin=0.8" if has_limits else '/limits={"neighbour_skin": 0.8}')
+            out.append("/limits/neighbour_skin=0.8" if "limits" in scene else '/limits={"neighbour_skin": 0.8}')
         else:
             out.append(o.replace("END", str(spec["end"])))
     return out

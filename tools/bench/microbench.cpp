@@ -54,58 +54,48 @@ void neighbour_rebuild(benchmark::State& state) {
       static_cast<double>(block.neighbours.entries()) / static_cast<double>(block.particles.size());
 }
 
-void pair_pass(benchmark::State& state) {
+// Times `pass(in, out)` on the block: the pair-pass variants differ only in the call.
+template <class Pass>
+void time_pair_pass(benchmark::State& state, Pass&& pass) {
   Block block(state.range(0));
   auto& p = block.particles;
   std::vector<double> density_rate(p.size()), signal(p.size());
   std::vector<Vec<2>> acceleration(p.size());
   const fluid::RatesInput<2> in{p.position, p.velocity, p.density, p.pressure, p.sound_speed, p.mass, p.kind, p.velocity};
   const fluid::RatesOutput<2> out{density_rate, acceleration, signal};
-  const fluid::ArtificialViscosity viscosity{0.02, block.kernel.h};
-  const boundaries::OpenSpace<2> space;
   for (auto _ : state) {
-    fluid::continuity_and_momentum<2, fluid::NoCorrection>(block.kernel, viscosity, space, block.neighbours, in,
-                                                           Vec<2>(0, -9.81), out);
+    pass(block, in, out);
     benchmark::DoNotOptimize(acceleration.data());
   }
   state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+
+void pair_pass(benchmark::State& state) {
+  time_pair_pass(state, [](const Block& block, const auto& in, const auto& out) {
+    fluid::continuity_and_momentum<2, fluid::NoCorrection>(block.kernel, fluid::ArtificialViscosity{0.02, block.kernel.h},
+                                                           boundaries::OpenSpace<2>{}, block.neighbours, in,
+                                                           Vec<2>(0, -9.81), out);
+  });
 }
 
 // The paper's viscous model with and without its correction: Lo & Shao laminar viscosity, and
 // the same with L_a grad W in the viscous term (L_a summed in the same sweep).
 void pair_pass_laminar(benchmark::State& state) {
-  Block block(state.range(0));
-  auto& p = block.particles;
-  std::vector<double> density_rate(p.size()), signal(p.size());
-  std::vector<Vec<2>> acceleration(p.size());
-  const fluid::RatesInput<2> in{p.position, p.velocity, p.density, p.pressure, p.sound_speed, p.mass, p.kind, p.velocity};
-  const fluid::RatesOutput<2> out{density_rate, acceleration, signal};
-  const fluid::LaminarViscosity viscosity{1e-6, block.kernel.h};
-  const boundaries::OpenSpace<2> space;
-  for (auto _ : state) {
-    fluid::continuity_and_momentum<2, fluid::NoCorrection>(block.kernel, viscosity, space, block.neighbours, in,
+  time_pair_pass(state, [](const Block& block, const auto& in, const auto& out) {
+    fluid::continuity_and_momentum<2, fluid::NoCorrection>(block.kernel, fluid::LaminarViscosity{1e-6, block.kernel.h},
+                                                           boundaries::OpenSpace<2>{}, block.neighbours, in,
                                                            Vec<2>(0, -9.81), out);
-    benchmark::DoNotOptimize(acceleration.data());
-  }
-  state.SetItemsProcessed(state.iterations() * state.range(0));
+  });
 }
 
 void pair_pass_laminar_corrected(benchmark::State& state) {
-  Block block(state.range(0));
-  auto& p = block.particles;
-  std::vector<double> density_rate(p.size()), signal(p.size());
-  std::vector<Vec<2>> acceleration(p.size());
-  std::vector<Mat<2>> correction(p.size());
-  const fluid::RatesInput<2> in{p.position, p.velocity, p.density, p.pressure, p.sound_speed, p.mass, p.kind, p.velocity};
-  const fluid::RatesOutput<2> out{density_rate, acceleration, signal};
-  const fluid::LaminarViscosity viscosity{1e-6, block.kernel.h};
-  const boundaries::OpenSpace<2> space;
-  for (auto _ : state) {
+  std::vector<Mat<2>> correction(static_cast<std::size_t>(state.range(0)));
+  time_pair_pass(state, [&](const Block& block, const auto& in, const auto& out) {
+    correction.resize(in.position.size());
     benchmark::DoNotOptimize(fluid::lo_shao_corrected_rates<2, fluid::CorrectViscous>(
-        block.kernel, viscosity, space, block.neighbours, in, Vec<2>(0, -9.81), 0.05, correction, out));
-    benchmark::DoNotOptimize(acceleration.data());
-  }
-  state.SetItemsProcessed(state.iterations() * state.range(0));
+        block.kernel, fluid::LaminarViscosity{1e-6, block.kernel.h}, boundaries::OpenSpace<2>{}, block.neighbours,
+        in, Vec<2>(0, -9.81), 0.05, correction, out));
+  });
 }
 
 }  // namespace
