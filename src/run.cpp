@@ -157,7 +157,7 @@ class OutputSeries {
     std::vector<Vec<2>> outline;
     for (const auto& offset : body.outline_offsets) outline.push_back(bodies::point_position(body.state, offset));
     std::snprintf(name, sizeof name, "_outline_%06d.vtp", frame_);
-    output::write_outline_vtp(directory_ + "/bodies/" + body.name + name, outline);
+    output::write_outline_vtp(directory_ + "/bodies/" + body.name + name, outline, settings_.compression);
     series.outline.add(sim.time(), body.name + name);
   }
 
@@ -179,7 +179,8 @@ class OutputSeries {
     char name[64];
     std::snprintf(name, sizeof name, "vorticity_grid_%06d.vti", grid_frame_++);
     const output::GridField fields[] = {{"vorticity", vorticity}, {"fluid_fraction", fraction}};
-    output::write_grid_vti(directory_ + "/" + name, grid.min, grid.spacing, nodes_x, nodes_y, fields);
+    output::write_grid_vti(directory_ + "/" + name, grid.min, grid.spacing, nodes_x, nodes_y, fields,
+                           settings_.compression);
     grid_->add(time, name);
   }
 

@@ -29,24 +29,27 @@ namespace impulse::output {
 
 namespace {
 
-// Every file: appended raw binary, zlib-compressed. `connect` gives the writer its input.
+// Every file: appended raw binary, compressed as the output settings ask. `connect` gives the
+// writer its input.
 template <class Writer, class Connect>
-void write_xml_with(const std::string& path, Connect&& connect) {
+void write_xml_with(const std::string& path, Compression compression, Connect&& connect) {
   vtkNew<Writer> writer;
   writer->SetFileName(path.c_str());
   connect(*writer);
   writer->SetDataModeToAppended();
   writer->EncodeAppendedDataOff();
-  writer->SetCompressorTypeToZLib();
+  switch (compression) {
+    case Compression::lz4: writer->SetCompressorTypeToLZ4(); break;
+    case Compression::zlib: writer->SetCompressorTypeToZLib(); break;
+    case Compression::none: writer->SetCompressorTypeToNone(); break;
+  }
   if (writer->Write() != 1) throw SimulationError("cannot write " + path);
 }
 
 template <class Writer, class Data>
-void write_xml(const std::string& path, Data* data) {
-  write_xml_with<Writer>(path, [&](Writer& writer) { writer.SetInputData(data); });
+void write_xml(const std::string& path, Data* data, Compression compression) {
+  write_xml_with<Writer>(path, compression, [&](Writer& writer) { writer.SetInputData(data); });
 }
-
-void write_polydata(const std::string& path, vtkPolyData* poly) { write_xml<vtkXMLPolyDataWriter>(path, poly); }
 
 // The particles of one .vtp file, handed to the writer one block of the particle arrays at a
 // time: the file holds one <Piece> per block (ParaView and VTK's reader join them), and a frame
@@ -141,13 +144,13 @@ void write_particles_vtp(const std::string& path, const ParticleSet<2>& p, Kind 
   if (fields.vorticity && vorticity.size() == p.size()) source->vorticity = vorticity;
   source->ids = ids;
   const auto pieces = std::max<std::size_t>(1, (p.size() + particles_per_piece - 1) / particles_per_piece);
-  write_xml_with<vtkXMLPolyDataWriter>(path, [&](vtkXMLPolyDataWriter& writer) {
+  write_xml_with<vtkXMLPolyDataWriter>(path, fields.compression, [&](vtkXMLPolyDataWriter& writer) {
     writer.SetInputConnection(source->GetOutputPort());
     writer.SetNumberOfPieces(static_cast<int>(pieces));
   });
 }
 
-void write_outline_vtp(const std::string& path, std::span<const Vec<2>> outline) {
+void write_outline_vtp(const std::string& path, std::span<const Vec<2>> outline, Compression compression) {
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
   vtkNew<vtkCellArray> lines;
@@ -157,11 +160,11 @@ void write_outline_vtp(const std::string& path, std::span<const Vec<2>> outline)
   vtkNew<vtkPolyData> poly;
   poly->SetPoints(points);
   poly->SetLines(lines);
-  write_polydata(path, poly);
+  write_xml<vtkXMLPolyDataWriter>(path, poly.GetPointer(), compression);
 }
 
 void write_grid_vti(const std::string& path, const Vec<2>& origin, double spacing, int nodes_x, int nodes_y,
-                    std::span<const GridField> fields) {
+                    std::span<const GridField> fields, Compression compression) {
   vtkNew<vtkImageData> image;
   image->SetOrigin(origin.x(), origin.y(), 0.0);
   image->SetSpacing(spacing, spacing, spacing);
@@ -173,7 +176,7 @@ void write_grid_vti(const std::string& path, const Vec<2>& origin, double spacin
     for (std::size_t k = 0; k < field.values.size(); ++k) array->SetValue(static_cast<vtkIdType>(k), field.values[k]);
     image->GetPointData()->AddArray(array);
   }
-  write_xml<vtkXMLImageDataWriter>(path, image.GetPointer());
+  write_xml<vtkXMLImageDataWriter>(path, image.GetPointer(), compression);
 }
 
 PvdCollection::PvdCollection(std::string path, std::optional<double> resume_at) : path_(std::move(path)) {

@@ -261,6 +261,10 @@ void read_output(JsonObject& root, Settings<Dim>& s) {
   s.output.directory = o.string("directory");
   if (s.output.directory.empty()) o.fail("directory", "expected a directory name, found an empty string");
   s.output.interval = o.positive("interval");
+  const std::string compression = o.choice("compression", {"lz4", "zlib", "none"}, "lz4");
+  s.output.compression = compression == "zlib" ? Compression::zlib
+                         : compression == "none" ? Compression::none
+                                                 : Compression::lz4;
   if (o.has("fields")) {
     const json& fields = o.at("fields");
     if (!fields.is_array()) o.fail("fields", "expected an array of field names, found " + describe(fields));

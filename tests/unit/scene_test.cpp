@@ -124,6 +124,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"cfl", "/time/cfl", "2", "test.json: /time/cfl: expected a CFL number in (0, 1], found the number 2"},
         BadInput{"field", "/output/fields", "[\"velocity\", \"vorticty\"]",
                  "test.json: /output/fields/1: expected one of \"velocity\", \"pressure\", \"density\", \"id\", \"vorticity\", found the string \"vorticty\""},
+        BadInput{"compression", "/output/compression", "\"gzip\"",
+                 "test.json: /output/compression: expected one of \"lz4\", \"zlib\", \"none\", found the string \"gzip\""},
         BadInput{"alpha_with_laminar", "/viscosity", R"({"model": "laminar", "alpha": 0.1})",
                  "test.json: /viscosity/alpha: applies to the \"artificial\" model only, not to \"laminar\""},
         BadInput{"correction_with_artificial", "/viscosity", R"({"model": "artificial", "correction": "bonet_lok"})",

@@ -11,6 +11,7 @@
 #include <vtkXMLImageDataReader.h>
 #include <vtkXMLPolyDataReader.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -52,7 +53,7 @@ TEST(VtkOutput, FluidFrameReadsBackWithVtk) {
   std::stringstream text;
   text << raw.rdbuf();
   EXPECT_NE(text.str().find("format=\"appended\""), std::string::npos);
-  EXPECT_NE(text.str().find("compressor=\"vtkZLibDataCompressor\""), std::string::npos);
+  EXPECT_NE(text.str().find("compressor=\"vtkLZ4DataCompressor\""), std::string::npos);  // the default
 
   output::PvdCollection pvd(dir + "/fluid.pvd");
   pvd.add(0.0, "fluid_000000.vtp");
@@ -61,6 +62,44 @@ TEST(VtkOutput, FluidFrameReadsBackWithVtk) {
   std::stringstream pvd_text;
   pvd_text << collection.rdbuf();
   EXPECT_NE(pvd_text.str().find("timestep=\"0.01\" group=\"\" part=\"0\" file=\"fluid_000001.vtp\""), std::string::npos);
+}
+
+// Every compression the scene offers writes its own compressor into the file and reads back
+// the values bit for bit.
+TEST(VtkOutput, EveryCompressionReadsBackTheSameValues) {
+  ParticleSet<2> p;
+  for (int i = 0; i < 500; ++i)
+    p.add(Vec<2>(0.01 * i, std::sin(0.1 * i)), Vec<2>(std::cos(0.3 * i), 0.0), 1000.0 + 0.01 * i, 0.4, Kind::fluid);
+  const std::string dir = testing::TempDir() + "impulse_vtk_compression";
+  std::filesystem::create_directories(dir);
+  const std::pair<Compression, const char*> cases[] = {{Compression::lz4, "vtkLZ4DataCompressor"},
+                                                       {Compression::zlib, "vtkZLibDataCompressor"},
+                                                       {Compression::none, nullptr}};
+  for (const auto& [compression, compressor] : cases) {
+    OutputSettings fields;
+    fields.compression = compression;
+    const std::string file = dir + "/fluid_" + std::to_string(static_cast<int>(compression)) + ".vtp";
+    output::write_particles_vtp(file, p, Kind::fluid, fields);
+    std::ifstream raw(file, std::ios::binary);
+    std::stringstream text;
+    text << raw.rdbuf();
+    if (compressor)
+      EXPECT_NE(text.str().find(std::string("compressor=\"") + compressor + "\""), std::string::npos) << compressor;
+    else
+      EXPECT_EQ(text.str().find("compressor="), std::string::npos);
+    vtkNew<vtkXMLPolyDataReader> reader;
+    reader->SetFileName(file.c_str());
+    reader->Update();
+    vtkPolyData* poly = reader->GetOutput();
+    ASSERT_EQ(poly->GetNumberOfPoints(), 500);
+    for (vtkIdType k = 0; k < 500; ++k) {
+      double x[3];
+      poly->GetPoint(k, x);
+      EXPECT_EQ(x[1], p.position[k].y());
+      EXPECT_EQ(poly->GetPointData()->GetArray("velocity")->GetComponent(k, 0), p.velocity[k].x());
+      EXPECT_EQ(poly->GetPointData()->GetArray("density")->GetComponent(k, 0), p.density[k]);
+    }
+  }
 }
 
 // A frame written in pieces reads back as one data set: every particle once, in order.

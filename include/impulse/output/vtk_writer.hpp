@@ -1,5 +1,5 @@
 #pragma once
-// ParaView output: one VTK XML PolyData file (.vtp, binary appended, zlib-compressed) per
+// ParaView output: one VTK XML PolyData file (.vtp, binary appended, compressed) per
 // output time and particle kind, with one vertex cell per point so ParaView draws the points
 // on Apply, and a .pvd collection per kind that opens the whole run as a time series.
 #include <cstdint>
@@ -29,7 +29,8 @@ void write_particles_vtp(const std::string& path, const ParticleSet<2>& particle
                          std::size_t particles_per_piece = 200000);
 
 // A closed outline (a body's surface) as one polyline cell.
-void write_outline_vtp(const std::string& path, std::span<const Vec<2>> outline);
+void write_outline_vtp(const std::string& path, std::span<const Vec<2>> outline,
+                       Compression compression = Compression::lz4);
 
 // Fields on a regular grid of nodes x = origin + (i, j) spacing, i < nodes_x, j < nodes_y, as VTK
 // image data (.vti, point data, node (i, j) at index i + nodes_x j), one layer in z.
@@ -38,7 +39,7 @@ struct GridField {
   std::span<const double> values;
 };
 void write_grid_vti(const std::string& path, const Vec<2>& origin, double spacing, int nodes_x, int nodes_y,
-                    std::span<const GridField> fields);
+                    std::span<const GridField> fields, Compression compression = Compression::lz4);
 
 // A .pvd time collection, rewritten after every added frame so an interrupted run stays readable.
 // Resumed after a restart at time t, it keeps the frames up to t of the file already there.

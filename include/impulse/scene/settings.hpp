@@ -77,8 +77,13 @@ struct PressureProbesOutput {
   double interval = 0.0;                  // s between rows
 };
 
+// How the .vtp/.vti data blocks are compressed. LZ4 writes a frame about three times faster than
+// zlib for files about a third larger (docs/performance.md); ParaView and VTK's readers take all three.
+enum class Compression { lz4, zlib, none };
+
 struct OutputSettings {
   std::string directory;
+  Compression compression = Compression::lz4;
   double interval = 0.0;  // s of simulated time between frames
   bool velocity = true, pressure = true, density = true, id = true;
   bool vorticity = false;  // computed only when asked for
