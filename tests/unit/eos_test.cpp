@@ -25,12 +25,15 @@ TEST(TaitEquationOfState, InverseAndSoundSpeed) {
   EXPECT_NEAR(eos.local_sound_speed(rho), std::sqrt(slope), 1e-6);
 }
 
+// Both branches of the pass: gamma = 7 by multiplications, any other gamma by pow.
 TEST(TaitEquationOfState, PassMatchesPointwiseFormulas) {
-  const TaitEquationOfState eos{1000.0, 30.0, 7.0};
-  std::vector<double> rho{990.0, 1000.0, 1004.5, 1020.0}, p(4), c(4);
-  impulse::fluid::apply_equation_of_state(eos, rho, p, c);
-  for (std::size_t i = 0; i < rho.size(); ++i) {
-    EXPECT_NEAR(p[i], eos.pressure(rho[i]), 1e-9 * eos.stiffness());
-    EXPECT_NEAR(c[i], eos.local_sound_speed(rho[i]), 1e-12 * 30.0);
+  for (const double gamma : {7.0, 1.0, 7.15}) {
+    const TaitEquationOfState eos{1000.0, 30.0, gamma};
+    std::vector<double> rho{990.0, 1000.0, 1004.5, 1020.0}, p(4), c(4);
+    impulse::fluid::apply_equation_of_state(eos, rho, p, c);
+    for (std::size_t i = 0; i < rho.size(); ++i) {
+      EXPECT_NEAR(p[i], eos.pressure(rho[i]), 1e-12 * eos.stiffness()) << "gamma " << gamma;
+      EXPECT_NEAR(c[i], eos.local_sound_speed(rho[i]), 1e-13 * 30.0) << "gamma " << gamma;
+    }
   }
 }

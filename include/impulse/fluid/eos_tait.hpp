@@ -29,18 +29,37 @@ struct TaitEquationOfState {
   }
 };
 
-// Pass: pressure and sound speed of every particle from its density.
-inline void apply_equation_of_state(const TaitEquationOfState& eos, std::span<const double> density,
-                                    std::span<double> pressure, std::span<double> sound_speed) {
+namespace detail {
+template <class Power>
+inline void equation_of_state_sweep(const TaitEquationOfState& eos, std::span<const double> density,
+                                    std::span<double> pressure, std::span<double> sound_speed, Power power) {
   const double B = eos.stiffness();
   const double rho0 = eos.reference_density;
   const auto n = static_cast<std::int64_t>(density.size());
 #pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < n; ++i) {
     const double ratio = density[i] / rho0;
-    const double ratio_gamma_minus_1 = std::pow(ratio, eos.gamma - 1.0);
+    const double ratio_gamma_minus_1 = power(ratio);
     pressure[i] = B * (ratio_gamma_minus_1 * ratio - 1.0) + eos.background_pressure;
     sound_speed[i] = eos.sound_speed * std::sqrt(ratio_gamma_minus_1);
+  }
+}
+}  // namespace detail
+
+// Pass: pressure and sound speed of every particle from its density. (rho/rho0)^(gamma - 1)
+// by three multiplications for water's gamma = 7, and by std::pow for any other gamma: chosen
+// once per pass (the pow call was 5 % of an elliptic-drop run).
+inline void apply_equation_of_state(const TaitEquationOfState& eos, std::span<const double> density,
+                                    std::span<double> pressure, std::span<double> sound_speed) {
+  if (eos.gamma == 7.0) {
+    detail::equation_of_state_sweep(eos, density, pressure, sound_speed, [](double r) {
+      const double r2 = r * r;
+      return r2 * r2 * r2;
+    });
+  } else {
+    const double exponent = eos.gamma - 1.0;
+    detail::equation_of_state_sweep(eos, density, pressure, sound_speed,
+                                    [exponent](double r) { return std::pow(r, exponent); });
   }
 }
 
