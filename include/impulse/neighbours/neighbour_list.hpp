@@ -1,5 +1,7 @@
 #pragma once
-// Verlet neighbour list built from a cell-linked list (cells of the kernel support plus a skin).
+// Verlet neighbour list built from a cell-linked list (cells of half the kernel support plus
+// a skin: the 5 x 5 cells around a particle hold about 30 % fewer candidates than 3 x 3 cells
+// of the whole reach).
 //
 // At a rebuild the particles are sorted by cell (counting sort, stable), so neighbours are
 // close in memory, then every particle's list holds the particles within support + skin.
@@ -23,11 +25,11 @@ class NeighbourList {
  public:
   NeighbourList() = default;
   NeighbourList(const Vec<Dim>& lower, const Vec<Dim>& upper, double support_radius, double skin)
-      : grid_(lower, upper, support_radius + skin), support_radius_(support_radius), skin_(skin) {}
+      : grid_(lower, upper, support_radius + skin, cells_per_reach), support_radius_(support_radius), skin_(skin) {}
   // Periodic along space.axis: the grid wraps and distances are minimum images.
   NeighbourList(const boundaries::PeriodicSpace<Dim>& space, const Vec<Dim>& lower, const Vec<Dim>& upper,
                 double support_radius, double skin)
-      : grid_(lower, upper, support_radius + skin, space.axis),
+      : grid_(lower, upper, support_radius + skin, cells_per_reach, space.axis),
         support_radius_(support_radius),
         skin_(skin),
         periodic_(true),
@@ -71,13 +73,15 @@ class NeighbourList {
     for (std::size_t c = 1; c < cell_start_.size(); ++c) cell_start_[c] += cell_start_[c - 1];
 
     // Two sweeps over the same candidates: count, then fill the exact-size list in place (no
-    // per-thread copies, so the list's memory is its entries once).
+    // per-thread copies, so the list's memory is its entries once). About half the candidates
+    // lie within reach, at random, so a branch on it would be mispredicted about every other
+    // candidate: both sweeps add the test's outcome instead of branching on it.
     const double reach2 = (support_radius_ + skin_) * (support_radius_ + skin_);
-    auto for_each_within_reach = [&](std::size_t i, auto&& visit) {
+    auto for_each_candidate = [&](std::size_t i, auto&& visit) {
       const Vec<Dim> xi = position[i];
-      grid_.for_each_adjacent(grid_.coordinates(xi), [&](std::uint32_t c) {
-        for (std::uint32_t j = cell_start_[c]; j < cell_start_[c + 1]; ++j)
-          if (j != i && displacement(position[j], xi).squaredNorm() < reach2) visit(j);
+      grid_.for_each_run_around(grid_.coordinates(xi), [&](std::uint32_t first, std::uint32_t last) {
+        for (std::uint32_t j = cell_start_[first]; j < cell_start_[last + 1]; ++j)
+          visit(j, static_cast<std::size_t>((j != i) & (displacement(position[j], xi).squaredNorm() < reach2)));
       });
     };
     offset_.assign(n + 1, 0);
@@ -85,15 +89,22 @@ class NeighbourList {
 #pragma omp parallel for schedule(static)
     for (std::int64_t i = 0; i < count; ++i) {
       std::size_t found = 0;
-      for_each_within_reach(static_cast<std::size_t>(i), [&](std::uint32_t) { ++found; });
+      for_each_candidate(static_cast<std::size_t>(i), [&](std::uint32_t, std::size_t within) { found += within; });
       offset_[i + 1] = found;
     }
     for (std::size_t i = 0; i < n; ++i) offset_[i + 1] += offset_[i];
     index_.resize(offset_[n]);
 #pragma omp parallel for schedule(static)
     for (std::int64_t i = 0; i < count; ++i) {
+      // Every candidate is written at the next free place and kept only if within reach; the
+      // place past particle i's last entry is the next particle's, so writes stop there (a
+      // branch taken once per particle).
       std::size_t at = offset_[i];
-      for_each_within_reach(static_cast<std::size_t>(i), [&](std::uint32_t j) { index_[at++] = j; });
+      const std::size_t end = offset_[i + 1];
+      for_each_candidate(static_cast<std::size_t>(i), [&](std::uint32_t j, std::size_t within) {
+        if (at < end) index_[at] = j;
+        at += within;
+      });
     }
   }
 
@@ -119,6 +130,7 @@ class NeighbourList {
     return periodic_ ? space_.displacement(a, b) : Vec<Dim>(a - b);
   }
 
+  static constexpr int cells_per_reach = 2;
   CellGrid<Dim> grid_;
   double support_radius_ = 0.0;
   double skin_ = 0.0;
