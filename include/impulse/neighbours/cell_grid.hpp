@@ -43,7 +43,7 @@ class CellGrid {
     std::array<int, Dim> c;
     for (int d = 0; d < Dim; ++d) {
       const double s = std::floor((x[d] - lower_[d]) / width_[d]);
-      c[d] = static_cast<int>(std::clamp(s, 0.0, static_cast<double>(cells_[d] - 1)));
+      c[d] = static_cast<int>(std::clamp(s, decltype(s)(0), static_cast<decltype(s)>(cells_[d] - 1)));
     }
     return c;
   }

@@ -1,0 +1,26 @@
+// What a single-precision build would gain: the micro-benchmarks of microbench.cpp compiled with
+// every `double` of the library's header-only passes read as `float` (the macro below) and every
+// floating literal as single precision (-fsingle-precision-constant, CMakeLists.txt). Compare
+// with build/impulse_microbench, e.g.
+//   OMP_NUM_THREADS=1 build/impulse_float_probe --benchmark_repetitions=5
+// A measuring experiment, not a supported build: it links none of the library's compiled code
+// (whose functions take doubles) and checks no result. docs/performance.md has the figures.
+#include <benchmark/benchmark.h>
+
+#include <Eigen/Core>
+#include <Eigen/Dense>
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <random>
+#include <span>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+// Only the project's headers, all included below this line, see the substitution.
+#define double float
+#include "microbench.cpp"
+#undef double
