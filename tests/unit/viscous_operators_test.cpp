@@ -4,6 +4,7 @@
 // - the SPS stress of a rigid rotation is zero with the correction;
 // - the Lo & Shao laminar term approximates nu * Laplacian(v) in the interior.
 #include <gtest/gtest.h>
+#include <limits>
 
 #include <random>
 
@@ -125,6 +126,40 @@ TEST(BonetLok, ClosedFormConditionMatchesSvd) {
   EXPECT_NEAR(fluid::reciprocal_condition<2>(M), sigma[1] / sigma[0], 1e-14);
   EXPECT_EQ(fluid::reciprocal_condition<2>(Mat<2>::Zero()), 0.0);
   EXPECT_NEAR(fluid::reciprocal_condition<2>(Mat<2>::Identity()), 1.0, 1e-15);
+}
+
+// L_a falls back to the identity exactly where the reciprocal condition is below the threshold
+// (or M is singular or not finite), and is M's inverse elsewhere.
+TEST(BonetLok, FallbackCriterionAgreesWithTheReciprocalCondition) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> entry(-1.0, 1.0);
+  int inverted = 0, fell_back = 0;
+  for (int k = 0; k < 20000; ++k) {
+    Mat<2> M;
+    M << entry(rng), entry(rng), entry(rng), entry(rng);
+    if (k % 2 == 0) M(1, 0) = M(0, 1);  // symmetric, as M_a is for a radial kernel
+    for (const double t : {0.0, 0.05, 0.1, 0.5}) {
+      const double rcond = fluid::reciprocal_condition<2>(M);
+      if (std::abs(rcond - t) < 1e-9) continue;  // on the threshold round-off may decide
+      Mat<2> L;
+      const bool ok = fluid::invert_or_fall_back<2>(M, t, L);
+      ASSERT_EQ(ok, rcond >= t && rcond > 0.0) << "rcond " << rcond << ", t " << t;
+      if (ok) {
+        EXPECT_LT((L * M - Mat<2>::Identity()).norm(), 1e-9 / rcond);
+        ++inverted;
+      } else {
+        EXPECT_EQ(L, Mat<2>::Identity());
+        ++fell_back;
+      }
+    }
+  }
+  EXPECT_GT(inverted, 1000);
+  EXPECT_GT(fell_back, 1000);
+  Mat<2> L;
+  EXPECT_FALSE(fluid::invert_or_fall_back<2>(Mat<2>::Zero(), 0.0, L));  // singular: never inverted
+  Mat<2> infinite = Mat<2>::Identity();
+  infinite(0, 1) = std::numeric_limits<double>::infinity();
+  EXPECT_FALSE(fluid::invert_or_fall_back<2>(infinite, 0.1, L));
 }
 
 TEST(BonetLok, FusedPassEqualsTheTwoPasses) {

@@ -51,11 +51,12 @@ struct CorrectAll {
   static constexpr bool viscous = true, pressure = true;
 };
 
-// L_a from M_a, or the identity where M_a is ill-conditioned (returns false then).
+// L_a from M_a, or the identity where M_a is ill-conditioned (returns false then): where
+// sigma_min / sigma_max < min_reciprocal_condition, or M_a is singular or not finite.
 template <int Dim>
 inline bool invert_or_fall_back(const Mat<Dim>& M, double min_reciprocal_condition, Mat<Dim>& L) {
   const double rcond = reciprocal_condition<Dim>(M);
-  if (rcond >= min_reciprocal_condition && std::isfinite(rcond)) {
+  if (rcond >= min_reciprocal_condition && rcond > 0.0 && std::isfinite(rcond)) {
     L = M.inverse();
     return true;
   }
