@@ -21,7 +21,8 @@ at CFL 0.4, the largest stable step of the stability maps), pc_cfl_0.4_c0_x0.75 
 quarters of the scene's speed of sound: fewer steps, where the margins of docs/stability.md allow it),
 kdk_cfl_0.6 (the kick-drift-kick leapfrog at CFL 0.6: one momentum and one continuity sweep a step) and
 kdk_cfl_0.6_c0_x0.75 (the same with three quarters of the speed of sound), kdk_cfl_0.8 and kdk_cfl_1.0
-(larger steps, with a neighbour-list skin of 0.8 h instead of 0.25 h), kdk_cfl_1.0_c0_x0.75.
+(larger steps, with a neighbour-list skin of 0.8 h instead of 0.25 h), kdk_cfl_1.0_c0_x0.75,
+kdk_cfl_1.0_laminar_sps_corrected (the paper's corrected laminar + SPS model on the fastest step).
 Spacings: the scene's dp times 2, sqrt(2) and 1 (the finest is the shipped scene); --max-particles
 skips a run whose particle count (from `impulse check`) is larger.
 
@@ -80,6 +81,9 @@ VARIANTS = {
     "kdk_cfl_0.8": ['/time={"integrator": "kick_drift_kick", "cfl": 0.8, "end": END}', "SKIN_0.8"],
     "kdk_cfl_1.0": ['/time={"integrator": "kick_drift_kick", "cfl": 1.0, "end": END}', "SKIN_0.8"],
     "kdk_cfl_1.0_c0_x0.75": ['/time={"integrator": "kick_drift_kick", "cfl": 1.0, "end": END}', "SKIN_0.8", "C0_X0.75"],
+    "kdk_cfl_1.0_laminar_sps_corrected": ['/time={"integrator": "kick_drift_kick", "cfl": 1.0, "end": END}', "SKIN_0.8",
+                                          '/viscosity={"model": "laminar_sps", "kinematic_viscosity": 1e-6, '
+                                          '"correction": "bonet_lok"}'],
 }
 
 
