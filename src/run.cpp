@@ -328,7 +328,11 @@ RunSummary run(Simulation<2>& sim, const RunOptions& options, std::ostream& log)
 std::vector<PipelinePass> output_pipeline(const OutputSettings& output) {
   std::vector<PipelinePass> out;
   std::ostringstream frames;
-  frames << "every " << output.interval << " s of simulated time";
+  frames << "every " << output.interval << " s of simulated time, "
+         << (output.compression == Compression::lz4    ? "LZ4-compressed"
+             : output.compression == Compression::zlib ? "zlib-compressed"
+                                                       : "uncompressed")
+         << " .vtp";
   out.push_back({"output", frames.str()});
   if (output.free_surface || output.vorticity_grid || output.pressure_probes) {
     std::string what;
