@@ -78,7 +78,8 @@ struct PressureProbesOutput {
 };
 
 // How the .vtp/.vti data blocks are compressed. LZ4 writes a frame about three times faster than
-// zlib for files about a third larger (docs/performance.md); ParaView and VTK's readers take all three.
+// zlib for files about a third larger (docs/performance.md); VTK's XML readers have taken all
+// three since 2016 (older ones need zlib).
 enum class Compression { lz4, zlib, none };
 
 struct OutputSettings {
