@@ -5,13 +5,17 @@
 //
 // L_a is only known once all neighbours are summed, but every corrected term is linear in the
 // gradient, so the sums are kept with the gradient's components apart and contracted with L_a
-// at the end:
-//   sum_b c_ab (r_ab . L_a g_ab) v_ab = sum_jk (L_a)_jk T_jk,  T_jk = sum_b c_ab v_ab (r_ab)_j (g_ab)_k,
-// (T_jk = T_kj since g_ab lies along r_ab, so the j < k terms carry (L_a)_jk + (L_a)_kj),
-//   sum_b s_ab L_a g_ab = L_a sum_b s_ab g_ab,
-// with M_a = sum_b V_b g_ab (x) (r_b - r_a) summed alongside. The result equals that of a
-// separate Bonet-Lok pass followed by the corrected pair pass, to round-off.
-#include <array>
+// at the end. With g_ab = F_ab r_ab (F = W'(r)/r) and w_ab = c_ab F_ab:
+//   sum_b c_ab (r_ab . L_a g_ab) v_ab = sum_j (L_a)_jj T_jj + sum_{j<k} ((L_a)_jk + (L_a)_kj) T_jk,
+//   T_jk = sum_b w_ab (r_ab)_j (r_ab)_k v_ab,
+//   M_a = sum_b V_b g_ab (x) (r_b - r_a) = -sum_b V_b F_ab r_ab r_ab^T   (symmetric),
+//   sum_b s_ab L_a g_ab = L_a sum_b s_ab g_ab   (CorrectAll's pressure term),
+// so a pair adds Dim (Dim + 1) / 2 products r_j r_k, weighted once for M_a and once per velocity
+// component for T: the squares as one vector (r_ab squared componentwise), the j < k products
+// apart. The result equals that of a separate Bonet-Lok pass followed by the corrected pair
+// pass, to round-off.
+#include <Eigen/Core>
+
 #include <cmath>
 #include <cstdint>
 
@@ -43,17 +47,20 @@ std::int64_t lo_shao_corrected_rates(const Kernel& kernel, const LaminarViscosit
     double density_rate = 0.0, signal = 0.0;
     Vec<Dim> acceleration = Vec<Dim>::Zero();
     Vec<Dim> pressure_raw = Vec<Dim>::Zero();  // CorrectAll: sum before L_a
-    // M_a and T_jk are symmetric in jk (r_ab grad^T is, grad W lying along r_ab), so only
-    // j <= k is summed: Dim (Dim + 1) / 2 entries of M_a and as many vectors T_jk over the
-    // velocity component i.
-    constexpr int pairs_jk = Dim * (Dim + 1) / 2;
-    std::array<double, pairs_jk> M{};
-    std::array<Vec<Dim>, pairs_jk> T{};
-    for (auto& t : T) t.setZero();
+    // The sums above: squares (j = k) and cross products (j < k) of r_ab's components.
+    constexpr int cross_count = Dim * (Dim - 1) / 2;
+    using Squares = Eigen::Array<double, Dim, 1>;
+    using Crosses = Eigen::Array<double, cross_count, 1>;
+    Squares M_squares = Squares::Zero();
+    Crosses M_crosses = Crosses::Zero();
+    Mat<Dim> T_squares = Mat<Dim>::Zero();  // column i: sum_b w_ab (v_ab)_i (r_ab squared)
+    Eigen::Matrix<double, Dim, cross_count> T_crosses = Eigen::Matrix<double, Dim, cross_count>::Zero();
     for_each_pair(space, neighbours, in.position, support2, static_cast<std::size_t>(a),
                   [&](std::uint32_t b, const Vec<Dim>& r_ab, double r2) {
       if (!fluid_a && in.kind[b] != Kind::fluid) return;
-      const Vec<Dim> grad = kernel_gradient<Dim>(kernel, r_ab, std::sqrt(r2));
+      const double r = std::sqrt(r2);
+      const double F = r > 0.0 ? kernel.derivative_over_r(r) : 0.0;  // grad_a W_ab = F r_ab
+      const Vec<Dim> grad = F * r_ab;
       const double mass_b = in.mass[b];
       const Vec<Dim> v_ab = v_a - in.velocity[b];
       density_rate += mass_b * v_ab.dot(grad);  // eq. (6), uncorrected
@@ -72,26 +79,31 @@ std::int64_t lo_shao_corrected_rates(const Kernel& kernel, const LaminarViscosit
         pressure_raw += pressure_term;
       else
         acceleration += pressure_term;
-      const double c = mass_b * four_nu * inverse_r2_eta2 / (rho_a + rho_b);
-      const Vec<Dim> c_v_ab = c * (v_a - in.viscous_velocity[b]);
+      const Squares squares = r_ab.array().square();
+      Crosses crosses;
       for (int j = 0, jk = 0; j < Dim; ++j)
-        for (int k = j; k < Dim; ++k, ++jk) {
-          const double r_g = r_ab[j] * grad[k];  // (r_ab grad^T)_jk; M_a sums grad (x) (r_b - r_a)
-          M[jk] -= volume_b * r_g;
-          T[jk] += r_g * c_v_ab;
-        }
+        for (int k = j + 1; k < Dim; ++k, ++jk) crosses[jk] = r_ab[j] * r_ab[k];
+      const double volume_F = volume_b * F;
+      M_squares -= volume_F * squares;
+      M_crosses -= volume_F * crosses;
+      const double c = mass_b * four_nu * inverse_r2_eta2 / (rho_a + rho_b);
+      const Vec<Dim> w_v_ab = (c * F) * (v_a - in.viscous_velocity[b]);
+      T_squares.noalias() += squares.matrix() * w_v_ab.transpose();
+      T_crosses.noalias() += w_v_ab * crosses.matrix().transpose();
       signal = std::max(signal, std::abs(h * v_ab.dot(r_ab) * inverse_r2_eta2));
     });
     Mat<Dim> L = Mat<Dim>::Identity();  // body particles: the uncorrected gradient
     if (fluid_a) {
-      Mat<Dim> M_full;
+      Mat<Dim> M = M_squares.matrix().asDiagonal();
       for (int j = 0, jk = 0; j < Dim; ++j)
-        for (int k = j; k < Dim; ++k, ++jk) M_full(j, k) = M_full(k, j) = M[jk];
-      fallbacks += !invert_or_fall_back<Dim>(M_full, min_reciprocal_condition, L);
+        for (int k = j + 1; k < Dim; ++k, ++jk) M(j, k) = M(k, j) = M_crosses[jk];
+      fallbacks += !invert_or_fall_back<Dim>(M, min_reciprocal_condition, L);
     }
     if (!wall_a) {
+      Eigen::Matrix<double, cross_count, 1> L_crosses;  // (L_a)_jk + (L_a)_kj, j < k
       for (int j = 0, jk = 0; j < Dim; ++j)
-        for (int k = j; k < Dim; ++k, ++jk) acceleration += (j == k ? L(j, j) : L(j, k) + L(k, j)) * T[jk];
+        for (int k = j + 1; k < Dim; ++k, ++jk) L_crosses[jk] = L(j, k) + L(k, j);
+      acceleration += T_squares.transpose() * L.diagonal() + T_crosses * L_crosses;
       if constexpr (Correction::pressure) acceleration += L * pressure_raw;
     }
     correction[a] = L;
