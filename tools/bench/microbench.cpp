@@ -1,10 +1,12 @@
 // Google Benchmark micro-benchmarks of the two hot passes: the neighbour-list rebuild (sort by
 // cell + lists) and the pair pass (continuity + momentum), on a jittered square lattice of
-// water at rest with a hydrostatic-like pressure, 10k, 100k and 1M particles.
+// water at rest with a hydrostatic-like pressure, 10k, 100k and 1M particles; and the paper's
+// laminar pass with and without its correction in the elliptic drop's setting (drop_*).
 //   build/impulse_microbench [--benchmark_filter=...]
 // Measures only; asserts nothing.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -41,6 +43,34 @@ struct Block {
   }
 };
 
+// The elliptic drop's setting (scenes/elliptic_drop_2d.json at dp = 0.0125 m): cubic spline at
+// h = 1.3 dp, skin 0.25 h, a jittered square of the drop's velocity (-100 x, 100 y) and pressure
+// 5e6 (1 - x^2 - y^2), c0 = 1000 m/s; no walls and no density diffusion, the leanest pair pass.
+struct DropBlock {
+  ParticleSet<2> particles;
+  NeighbourList<2> neighbours;
+  kernels::CubicSpline<2> kernel{1.3 * 0.0125};
+
+  explicit DropBlock(std::int64_t count) {
+    const double dp = 0.0125;
+    const int side = static_cast<int>(std::sqrt(static_cast<double>(count)));
+    std::mt19937 rng(1);
+    std::uniform_real_distribution<double> jitter(-0.1 * dp, 0.1 * dp);
+    const fluid::TaitEquationOfState eos{1000.0, 1000.0, 7.0};
+    for (int j = 0; j < side; ++j)
+      for (int i = 0; i < side; ++i) {
+        const double x = (i - side / 2 + 0.5) * dp + jitter(rng), y = (j - side / 2 + 0.5) * dp + jitter(rng);
+        const double rho = eos.density_at(5e6 * std::max(0.0, 1.0 - x * x - y * y));
+        particles.add(Vec<2>(x, y), Vec<2>(-100.0 * x, 100.0 * y), rho, 1000.0 * dp * dp, Kind::fluid);
+      }
+    fluid::apply_equation_of_state(eos, particles.density, particles.pressure, particles.sound_speed);
+    const double half = 0.5 * side * dp + dp;
+    neighbours = NeighbourList<2>(Vec<2>(-half, -half), Vec<2>(half, half), kernel.support_radius(), 0.25 * kernel.h);
+    particles.permute(neighbours.cell_order(particles.position));
+    neighbours.build(particles.position);
+  }
+};
+
 void neighbour_rebuild(benchmark::State& state) {
   Block block(state.range(0));
   for (auto _ : state) {
@@ -55,9 +85,9 @@ void neighbour_rebuild(benchmark::State& state) {
 }
 
 // Times `pass(in, out)` on the block: the pair-pass variants differ only in the call.
-template <class Pass>
+template <class BlockType = Block, class Pass>
 void time_pair_pass(benchmark::State& state, Pass&& pass) {
-  Block block(state.range(0));
+  BlockType block(state.range(0));
   auto& p = block.particles;
   std::vector<double> density_rate(p.size()), signal(p.size());
   std::vector<Vec<2>> acceleration(p.size());
@@ -98,10 +128,31 @@ void pair_pass_laminar_corrected(benchmark::State& state) {
   });
 }
 
+// The same two passes in the drop's setting.
+void drop_pair_pass_laminar(benchmark::State& state) {
+  time_pair_pass<DropBlock>(state, [](const DropBlock& block, const auto& in, const auto& out) {
+    fluid::continuity_and_momentum<2, fluid::NoCorrection>(block.kernel, fluid::LaminarViscosity{1e-6, block.kernel.h},
+                                                           boundaries::OpenSpace<2>{}, block.neighbours, in,
+                                                           Vec<2>(0, 0), out);
+  });
+}
+
+void drop_pair_pass_laminar_corrected(benchmark::State& state) {
+  std::vector<Mat<2>> correction(static_cast<std::size_t>(state.range(0)));
+  time_pair_pass<DropBlock>(state, [&](const DropBlock& block, const auto& in, const auto& out) {
+    correction.resize(in.position.size());
+    benchmark::DoNotOptimize(fluid::lo_shao_corrected_rates<2, fluid::CorrectViscous>(
+        block.kernel, fluid::LaminarViscosity{1e-6, block.kernel.h}, boundaries::OpenSpace<2>{}, block.neighbours,
+        in, Vec<2>(0, 0), 0.05, correction, out));
+  });
+}
+
 }  // namespace
 
 BENCHMARK(neighbour_rebuild)->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(pair_pass)->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(pair_pass_laminar)->Arg(40'000)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(pair_pass_laminar_corrected)->Arg(40'000)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(drop_pair_pass_laminar)->Arg(25'600)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(drop_pair_pass_laminar_corrected)->Arg(25'600)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK_MAIN();
