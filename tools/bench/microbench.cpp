@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <utility>
 
 #include "impulse/fluid/eos_tait.hpp"
 #include "impulse/fluid/lo_shao_corrected.hpp"
@@ -18,57 +19,61 @@ using namespace impulse;
 
 namespace {
 
-struct Block {
+// A square of side x side water particles at spacing dp, jittered by up to 0.1 dp, sorted by
+// cell, with its neighbour list (skin 0.25 h). `state(depth, x, y, jitter)` gives a particle's
+// velocity and density; `centred` puts the square's centre at the origin, else its corner.
+template <class Kernel>
+struct Lattice {
   ParticleSet<2> particles;
   NeighbourList<2> neighbours;
-  kernels::WendlandC2<2> kernel{1.4142 * 0.01};
+  Kernel kernel;
 
-  explicit Block(std::int64_t count) {
-    const double dp = 0.01;
+  template <class State>
+  Lattice(std::int64_t count, double dp, const Kernel& kernel_, const fluid::TaitEquationOfState& eos, bool centred,
+          State&& state)
+      : kernel(kernel_) {
     const int side = static_cast<int>(std::sqrt(static_cast<double>(count)));
+    const double corner = centred ? -0.5 * side * dp : 0.0;
     std::mt19937 rng(1);
     std::uniform_real_distribution<double> jitter(-0.1 * dp, 0.1 * dp);
-    const fluid::TaitEquationOfState eos{1000.0, 20.0, 7.0};
+    auto next_jitter = [&] { return jitter(rng); };
     for (int j = 0; j < side; ++j)
       for (int i = 0; i < side; ++i) {
-        const double depth = (side - j) * dp;
-        const double rho = eos.density_at(1000.0 * 9.81 * depth * 0.01);
-        particles.add(Vec<2>((i + 0.5) * dp + jitter(rng), (j + 0.5) * dp + jitter(rng)),
-                      Vec<2>(jitter(rng), jitter(rng)), rho, rho * dp * dp, Kind::fluid);
+        const double x = corner + (i + 0.5) * dp + next_jitter();
+        const double y = corner + (j + 0.5) * dp + next_jitter();
+        const auto [velocity, density] = state((side - j) * dp, x, y, next_jitter);
+        particles.add(Vec<2>(x, y), velocity, density, density * dp * dp, Kind::fluid);
       }
     fluid::apply_equation_of_state(eos, particles.density, particles.pressure, particles.sound_speed);
-    neighbours = NeighbourList<2>(Vec<2>(0, 0), Vec<2>(side * dp, side * dp), kernel.support_radius(), 0.25 * kernel.h);
+    neighbours = NeighbourList<2>(Vec<2>(corner, corner), Vec<2>(corner + side * dp, corner + side * dp),
+                                  kernel.support_radius(), 0.25 * kernel.h);
     particles.permute(neighbours.cell_order(particles.position));
     neighbours.build(particles.position);
   }
 };
 
-// The elliptic drop's setting (scenes/elliptic_drop_2d.json at dp = 0.0125 m): cubic spline at
-// h = 1.3 dp, skin 0.25 h, a jittered square of the drop's velocity (-100 x, 100 y) and pressure
-// 5e6 (1 - x^2 - y^2), c0 = 1000 m/s; no walls and no density diffusion, the leanest pair pass.
-struct DropBlock {
-  ParticleSet<2> particles;
-  NeighbourList<2> neighbours;
-  kernels::CubicSpline<2> kernel{1.3 * 0.0125};
+// Water nearly at rest with a hydrostatic-like pressure: Wendland C2 at h = 1.4142 dp, dp = 0.01 m.
+struct Block : Lattice<kernels::WendlandC2<2>> {
+  explicit Block(std::int64_t count)
+      : Lattice(count, 0.01, kernels::WendlandC2<2>{1.4142 * 0.01}, eos, false,
+                [](double depth, double, double, auto&& jitter) {
+                  const double vx = jitter(), vy = jitter();
+                  return std::pair{Vec<2>(vx, vy), eos.density_at(1000.0 * 9.81 * depth * 0.01)};
+                }) {}
+  static constexpr fluid::TaitEquationOfState eos{1000.0, 20.0, 7.0};
+};
 
-  explicit DropBlock(std::int64_t count) {
-    const double dp = 0.0125;
-    const int side = static_cast<int>(std::sqrt(static_cast<double>(count)));
-    std::mt19937 rng(1);
-    std::uniform_real_distribution<double> jitter(-0.1 * dp, 0.1 * dp);
-    const fluid::TaitEquationOfState eos{1000.0, 1000.0, 7.0};
-    for (int j = 0; j < side; ++j)
-      for (int i = 0; i < side; ++i) {
-        const double x = (i - side / 2 + 0.5) * dp + jitter(rng), y = (j - side / 2 + 0.5) * dp + jitter(rng);
-        const double rho = eos.density_at(5e6 * std::max(0.0, 1.0 - x * x - y * y));
-        particles.add(Vec<2>(x, y), Vec<2>(-100.0 * x, 100.0 * y), rho, 1000.0 * dp * dp, Kind::fluid);
-      }
-    fluid::apply_equation_of_state(eos, particles.density, particles.pressure, particles.sound_speed);
-    const double half = 0.5 * side * dp + dp;
-    neighbours = NeighbourList<2>(Vec<2>(-half, -half), Vec<2>(half, half), kernel.support_radius(), 0.25 * kernel.h);
-    particles.permute(neighbours.cell_order(particles.position));
-    neighbours.build(particles.position);
-  }
+// The elliptic drop's setting (scenes/elliptic_drop_2d.json at dp = 0.0125 m): cubic spline at
+// h = 1.3 dp, the drop's velocity (-100 x, 100 y) and pressure 5e6 (1 - x^2 - y^2), c0 = 1000 m/s;
+// no walls and no density diffusion, the leanest pair pass.
+struct DropBlock : Lattice<kernels::CubicSpline<2>> {
+  explicit DropBlock(std::int64_t count)
+      : Lattice(count, 0.0125, kernels::CubicSpline<2>{1.3 * 0.0125}, eos, true,
+                [](double, double x, double y, auto&&) {
+                  return std::pair{Vec<2>(-100.0 * x, 100.0 * y),
+                                   eos.density_at(5e6 * std::max(0.0, 1.0 - x * x - y * y))};
+                }) {}
+  static constexpr fluid::TaitEquationOfState eos{1000.0, 1000.0, 7.0};
 };
 
 void neighbour_rebuild(benchmark::State& state) {
