@@ -25,11 +25,17 @@ AnyKernel<Dim> make_kernel(KernelType type, double smoothing_length) {
   return kernels::Quadratic<Dim>(smoothing_length);
 }
 
-// grad_a W(r_a - r_b) = (dW/dr / |r_ab|) r_ab; each kernel gives dW/dr / r in closed form, which
-// spares the pair pass a division on its longest dependency chain.
+// grad_a W(r_a - r_b) = F r_ab with F = (dW/dr) / |r_ab| (0 at r = 0, where the gradient
+// vanishes); each kernel gives dW/dr / r in closed form, which spares the pair pass a division on
+// its longest dependency chain.
+template <class Kernel>
+inline double kernel_gradient_factor(const Kernel& kernel, double r) {
+  return r > 0.0 ? kernel.derivative_over_r(r) : 0.0;
+}
+
 template <int Dim, class Kernel>
 inline Vec<Dim> kernel_gradient(const Kernel& kernel, const Vec<Dim>& r_ab, double r) {
-  return r > 0.0 ? Vec<Dim>(kernel.derivative_over_r(r) * r_ab) : Vec<Dim>::Zero();
+  return kernel_gradient_factor(kernel, r) * r_ab;
 }
 
 }  // namespace impulse

@@ -23,6 +23,14 @@
 
 namespace impulse::fluid {
 
+// fn(j, k, jk) for the pairs of axes j < k, numbered jk = 0, 1, ...: the cross products'
+// entries of the sums below.
+template <int Dim, class Fn>
+inline void for_each_axis_pair(Fn&& fn) {
+  for (int j = 0, jk = 0; j < Dim; ++j)
+    for (int k = j + 1; k < Dim; ++k, ++jk) fn(j, k, jk);
+}
+
 // Writes L_a to `correction` and returns the number of fallbacks (identity used).
 template <int Dim, class Correction, class Space, class Kernel, class Diffusion = NoDensityDiffusion>
 std::int64_t lo_shao_corrected_rates(const Kernel& kernel, const LaminarViscosity& viscosity, const Space& space,
@@ -58,8 +66,7 @@ std::int64_t lo_shao_corrected_rates(const Kernel& kernel, const LaminarViscosit
     for_each_pair(space, neighbours, in.position, support2, static_cast<std::size_t>(a),
                   [&](std::uint32_t b, const Vec<Dim>& r_ab, double r2) {
       if (!fluid_a && in.kind[b] != Kind::fluid) return;
-      const double r = std::sqrt(r2);
-      const double F = r > 0.0 ? kernel.derivative_over_r(r) : 0.0;  // grad_a W_ab = F r_ab
+      const double F = kernel_gradient_factor(kernel, std::sqrt(r2));  // grad_a W_ab = F r_ab
       const Vec<Dim> grad = F * r_ab;
       const double mass_b = in.mass[b];
       const Vec<Dim> v_ab = v_a - in.velocity[b];
@@ -81,8 +88,7 @@ std::int64_t lo_shao_corrected_rates(const Kernel& kernel, const LaminarViscosit
         acceleration += pressure_term;
       const Squares squares = r_ab.array().square();
       Crosses crosses;
-      for (int j = 0, jk = 0; j < Dim; ++j)
-        for (int k = j + 1; k < Dim; ++k, ++jk) crosses[jk] = r_ab[j] * r_ab[k];
+      for_each_axis_pair<Dim>([&](int j, int k, int jk) { crosses[jk] = r_ab[j] * r_ab[k]; });
       const double volume_F = volume_b * F;
       M_squares -= volume_F * squares;
       M_crosses -= volume_F * crosses;
@@ -95,14 +101,12 @@ std::int64_t lo_shao_corrected_rates(const Kernel& kernel, const LaminarViscosit
     Mat<Dim> L = Mat<Dim>::Identity();  // body particles: the uncorrected gradient
     if (fluid_a) {
       Mat<Dim> M = M_squares.matrix().asDiagonal();
-      for (int j = 0, jk = 0; j < Dim; ++j)
-        for (int k = j + 1; k < Dim; ++k, ++jk) M(j, k) = M(k, j) = M_crosses[jk];
+      for_each_axis_pair<Dim>([&](int j, int k, int jk) { M(j, k) = M(k, j) = M_crosses[jk]; });
       fallbacks += !invert_or_fall_back<Dim>(M, min_reciprocal_condition, L);
     }
     if (!wall_a) {
       Eigen::Matrix<double, cross_count, 1> L_crosses;  // (L_a)_jk + (L_a)_kj, j < k
-      for (int j = 0, jk = 0; j < Dim; ++j)
-        for (int k = j + 1; k < Dim; ++k, ++jk) L_crosses[jk] = L(j, k) + L(k, j);
+      for_each_axis_pair<Dim>([&](int j, int k, int jk) { L_crosses[jk] = L(j, k) + L(k, j); });
       acceleration += T_squares.transpose() * L.diagonal() + T_crosses * L_crosses;
       if constexpr (Correction::pressure) acceleration += L * pressure_raw;
     }
