@@ -40,6 +40,11 @@ void read_viscosity(JsonObject& root, Settings<2>& s) {
     v.fail("correction",
            "\"bonet_lok\" corrects the laminar and SPS viscous terms, which the \"artificial\" model "
            "does not have; use \"bonet_lok_all\" to correct every gradient, or a laminar model");
+  if (s.laminar_form == fluid::LaminarForm::central && s.correction != fluid::CorrectionMode::none)
+    v.fail("correction",
+           "the \"central\" laminar form conserves angular momentum without a correction, and a corrected "
+           "gradient would turn its pair force off the line between the particles; use \"none\", or another "
+           "\"laminar_form\"");
   only_for("correction_min_reciprocal_condition", s.correction != fluid::CorrectionMode::none,
            "corrected (\"correction\": \"bonet_lok\" or \"bonet_lok_all\")");
   s.correction_min_reciprocal_condition = v.number("correction_min_reciprocal_condition", 0.1);

@@ -7,6 +7,11 @@ namespace {
 template <int Dim>
 fluid::AnyViscosity make_viscosity(const Settings<Dim>& s) {
   const fluid::LaminarViscosity laminar{s.kinematic_viscosity};
+  if (s.viscosity != fluid::ViscosityModel::artificial && s.laminar_form == fluid::LaminarForm::central) {
+    const fluid::CentralViscosity central{s.kinematic_viscosity};
+    if (s.viscosity == fluid::ViscosityModel::laminar) return central;
+    return fluid::CentralSpsViscosity{central, s.sps};
+  }
   if (s.viscosity != fluid::ViscosityModel::artificial && s.laminar_form == fluid::LaminarForm::stress) {
     fluid::SpsConstants sps = s.sps;
     if (s.viscosity == fluid::ViscosityModel::laminar) sps.smagorinsky = sps.blin = 0.0;

@@ -13,12 +13,18 @@ namespace impulse::passes {
 
 namespace {
 
+template <class Viscosity>
+constexpr bool central_form =
+    std::is_same_v<Viscosity, fluid::CentralViscosity> || std::is_same_v<Viscosity, fluid::CentralSpsViscosity>;
+
 // The (viscosity, correction) pairs the generic pair pass is compiled for: the loader refuses
-// "bonet_lok" with artificial viscosity, and the corrected Lo & Shao term has its own fused pass.
+// "bonet_lok" with artificial viscosity and any correction with the central form, and the
+// corrected Lo & Shao term has its own fused pass.
 template <class Viscosity, class Correction>
 constexpr bool generic_pair_pass() {
   constexpr bool refused =
-      std::is_same_v<Viscosity, fluid::ArtificialViscosity> && std::is_same_v<Correction, fluid::CorrectViscous>;
+      (std::is_same_v<Viscosity, fluid::ArtificialViscosity> && std::is_same_v<Correction, fluid::CorrectViscous>) ||
+      (central_form<Viscosity> && !std::is_same_v<Correction, fluid::NoCorrection>);
   constexpr bool fused = std::is_same_v<Viscosity, fluid::LaminarViscosity> && Correction::viscous;
   return !refused && !fused;
 }
@@ -29,6 +35,7 @@ struct RatePasses {
   bool matrices_first;  // L_a in a pass of its own (artificial viscosity, every gradient corrected)
   bool viscous_stress;  // velocity gradient and tau/rho before the pair pass (SPS, stress form)
   bool fused_lo_shao;   // the corrected Lo & Shao term sums L_a inside the pair pass
+  bool eddy_viscosity;  // velocity gradient, nu_t and k before the pair pass (central form + SPS)
 };
 
 template <int Dim>
@@ -39,7 +46,8 @@ RatePasses rate_passes(const Methods<Dim>& m) {
   return {.corrected = m.corrected(),
           .matrices_first = m.corrected() && !stress_models && !lo_shao,
           .viscous_stress = stress_models,
-          .fused_lo_shao = m.corrected() && lo_shao};
+          .fused_lo_shao = m.corrected() && lo_shao,
+          .eddy_viscosity = std::holds_alternative<fluid::CentralSpsViscosity>(m.viscosity)};
 }
 
 template <int Dim>
@@ -68,12 +76,24 @@ void viscous_stress(State<Dim>& s, const Methods<Dim>& m, std::span<const Vec<Di
 }
 
 template <int Dim>
+void eddy_viscosity(State<Dim>& s, const Methods<Dim>& m, std::span<const Vec<Dim>> viscous_velocity) {
+  velocity_gradient(s, m, viscous_velocity, false);
+  auto& scratch = s.scratch;
+  scratch.eddy_viscosity.resize(s.particles.size());
+  scratch.sps_isotropic.resize(s.particles.size());
+  fluid::eddy_viscosity<Dim>(std::get<fluid::CentralSpsViscosity>(m.viscosity).sps, s.particles.kind,
+                             scratch.velocity_gradient, scratch.eddy_viscosity, scratch.sps_isotropic);
+}
+
+template <int Dim>
 fluid::RatesInput<Dim> rates_input(const State<Dim>& s, std::span<const Vec<Dim>> viscous_velocity) {
   const auto& p = s.particles;
   fluid::RatesInput<Dim> in{p.position,    p.velocity, p.density, p.pressure,
                             p.sound_speed, p.mass,     p.kind,    viscous_velocity};
   in.correction = s.scratch.correction_matrices;
   in.sps_stress = s.scratch.viscous_stress;
+  in.eddy_viscosity = s.scratch.eddy_viscosity;
+  in.sps_isotropic = s.scratch.sps_isotropic;
   return in;
 }
 
@@ -153,6 +173,9 @@ std::vector<Stage> rate_evaluation(State<Dim>& s, const Methods<Dim>& m, const b
          kernel + ", velocity gradient " + (passes.corrected ? "with L_a" : "uncorrected") + ", " +
              variant_name(m.viscosity),
          [&s, &m, wall_velocity, corrected = passes.corrected] { viscous_stress(s, m, wall_velocity(), corrected); }});
+  if (passes.eddy_viscosity)
+    out.push_back({"eddy viscosity", kernel + ", velocity gradient uncorrected, " + variant_name(m.viscosity),
+                   [&s, &m, wall_velocity] { eddy_viscosity(s, m, wall_velocity()); }});
   const std::string pair = kernel + ", " + variant_name(m.viscosity) + ", " + variant_name(m.correction) + ", " +
                            variant_name(m.space) + ", " + variant_name(m.diffusion);
   if (passes.fused_lo_shao)

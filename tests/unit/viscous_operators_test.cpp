@@ -2,13 +2,16 @@
 // - Bonet-Lok: the corrected velocity gradient of any linear field is exact to round-off at
 //   every particle where L is used (interior and surface); the uncorrected one is not at the surface;
 // - the SPS stress of a rigid rotation is zero with the correction;
-// - the Lo & Shao laminar term approximates nu * Laplacian(v) in the interior.
+// - the Lo & Shao laminar term approximates nu * Laplacian(v) in the interior;
+// - the central form approximates nu (Laplacian(v) + 2 grad div v) in the interior, and its pair
+//   forces (with or without SPS) keep linear and angular momentum to round-off.
 #include <gtest/gtest.h>
 
 #include <limits>
 #include <random>
 
 #include "impulse/fluid/bonet_lok.hpp"
+#include "impulse/fluid/central_viscosity.hpp"
 #include "impulse/fluid/lo_shao_corrected.hpp"
 #include "impulse/fluid/particle_shifting.hpp"
 #include "impulse/fluid/rates.hpp"
@@ -122,6 +125,87 @@ TEST(LaminarViscosity, ApproximatesTheLaplacianInTheInterior) {
     if (patch.depth(i, n) > 3.0) worst = std::max(worst, (acceleration[i] - Vec<2>(2 * nu, 2 * nu)).norm() / (2 * nu));
   std::printf("laminar term vs nu Laplacian(v) on the lattice interior: worst relative error %.3e\n", worst);
   EXPECT_LT(worst, 0.02);
+}
+
+TEST(CentralViscosity, ApproximatesTheLaplacianAndTheBulkTermInTheInterior) {
+  const int n = 30;
+  Patch patch(n, 0.0);
+  auto& p = patch.particles;
+  const double nu = 1e-3;
+  for (std::size_t i = 0; i < p.size(); ++i) {  // u = y^2, v = x^2 - x y: Laplacian (2, 2), grad div = (-1, 0)
+    const Vec<2>& x = p.position[i];
+    p.velocity[i] = Vec<2>(x.y() * x.y(), x.x() * x.x() - x.x() * x.y());
+  }
+  std::vector<double> drho(p.size()), signal(p.size());
+  std::vector<Vec<2>> acceleration(p.size());
+  fluid::RatesInput<2> in{p.position, p.velocity, p.density, p.pressure, p.sound_speed, p.mass, p.kind, p.velocity};
+  fluid::continuity_and_momentum<2, fluid::NoCorrection>(patch.kernel, fluid::CentralViscosity{nu}, open_space,
+                                                         patch.neighbours, in, Vec<2>::Zero(),
+                                                         fluid::RatesOutput<2>{drho, acceleration, signal});
+  const Vec<2> exact = nu * (Vec<2>(2, 2) + 2 * Vec<2>(-1, 0));
+  double worst = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (patch.depth(i, n) > 3.0) worst = std::max(worst, (acceleration[i] - exact).norm() / exact.norm());
+  std::printf("central term vs nu (Laplacian(v) + 2 grad div v) on the lattice interior: worst relative error %.3e\n",
+              worst);
+  EXPECT_LT(worst, 0.02);
+}
+
+// Sum_a m_a a_a and sum_a m_a r_a x a_a over a jittered patch with random velocities, against the
+// sum of their magnitudes: zero to round-off when every pair force is central and antisymmetric.
+template <class Viscosity>
+void expect_momentum_kept(const Viscosity& viscosity, bool with_eddy_viscosity) {
+  Patch patch(20, 0.3);
+  auto& p = patch.particles;
+  const std::size_t n = p.size();
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<double> nu_t(n), k(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    p.velocity[i] = Vec<2>(u(rng), u(rng));
+    p.density[i] = 1000.0 + 5.0 * u(rng);
+    nu_t[i] = 1e-3 * (1.0 + u(rng));
+    k[i] = 1e-2 * (1.0 + u(rng));
+  }
+  std::vector<double> drho(n), signal(n);
+  std::vector<Vec<2>> acceleration(n);
+  fluid::RatesInput<2> in{p.position, p.velocity, p.density, p.pressure, p.sound_speed, p.mass, p.kind, p.velocity};
+  if (with_eddy_viscosity) in.eddy_viscosity = nu_t, in.sps_isotropic = k;
+  fluid::continuity_and_momentum<2, fluid::NoCorrection>(patch.kernel, viscosity, open_space, patch.neighbours, in,
+                                                         Vec<2>::Zero(), fluid::RatesOutput<2>{drho, acceleration, signal});
+  Vec<2> linear = Vec<2>::Zero();
+  double angular = 0.0, linear_scale = 0.0, angular_scale = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec<2> force = p.mass[i] * acceleration[i];
+    const double torque = p.position[i].x() * force.y() - p.position[i].y() * force.x();
+    linear += force, angular += torque;
+    linear_scale += force.norm(), angular_scale += std::abs(torque);
+  }
+  EXPECT_LT(linear.norm(), 1e-13 * linear_scale);
+  EXPECT_LT(std::abs(angular), 1e-13 * angular_scale);
+}
+
+TEST(CentralViscosity, PairForcesKeepLinearAndAngularMomentum) {
+  expect_momentum_kept(fluid::CentralViscosity{1e-2}, false);
+}
+TEST(CentralViscosity, WithSpsPairForcesKeepLinearAndAngularMomentum) {
+  expect_momentum_kept(fluid::CentralSpsViscosity{{1e-2}, {}}, true);
+}
+
+TEST(CentralViscosity, ARigidRotationFeelsNoForce) {
+  Patch patch(20, 0.3);
+  auto& p = patch.particles;
+  patch.set_velocity((Mat<2>() << 0.0, -5.0, 5.0, 0.0).finished(), Vec<2>(0.2, -0.4));
+  std::vector<double> drho(p.size()), signal(p.size());
+  std::vector<Vec<2>> acceleration(p.size());
+  fluid::RatesInput<2> in{p.position, p.velocity, p.density, p.pressure, p.sound_speed, p.mass, p.kind, p.velocity};
+  fluid::continuity_and_momentum<2, fluid::NoCorrection>(patch.kernel, fluid::CentralViscosity{1e-2}, open_space,
+                                                         patch.neighbours, in, Vec<2>::Zero(),
+                                                         fluid::RatesOutput<2>{drho, acceleration, signal});
+  // Scale: nu |v| / dp^2 = 1e-2 * 0.5 / 1e-4 = 50 m/s^2 for a velocity that is not rigid.
+  double worst = 0.0;
+  for (const Vec<2>& a : acceleration) worst = std::max(worst, a.norm());
+  EXPECT_LT(worst, 1e-11);
 }
 
 TEST(BonetLok, ClosedFormConditionMatchesSvd) {

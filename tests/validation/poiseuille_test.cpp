@@ -13,8 +13,15 @@
 
 using namespace impulse;
 
-TEST(Poiseuille, SteadyProfileMatchesTheExactSolution) {
-  Simulation<2> sim(load_scene(IMPULSE_SOURCE_DIR "/scenes/poiseuille_2d.json"));
+namespace {
+
+struct ProfileErrors {
+  double centre;  // centre-line speed / exact - 1
+  double rms;     // RMS error of the profile / exact peak
+};
+
+ProfileErrors steady_profile_errors(const std::vector<std::string>& overrides) {
+  Simulation<2> sim(load_scene(IMPULSE_SOURCE_DIR "/scenes/poiseuille_2d.json", overrides));
   const double H = 0.1, f = sim.settings().gravity.x(), nu = sim.settings().kinematic_viscosity;
   const double dp = sim.settings().particle_spacing, peak = f * H * H / (8 * nu);
   while (sim.time() < 8.0) sim.step();
@@ -33,14 +40,31 @@ TEST(Poiseuille, SteadyProfileMatchesTheExactSolution) {
       ++centre;
     }
   }
-  const double centre_error = centre_sim / centre_exact - 1.0;
-  const double rms = std::sqrt(squared / fluid) / peak;
+  const ProfileErrors errors{centre_sim / centre_exact - 1.0, std::sqrt(squared / fluid) / peak};
   std::printf(
-      "Poiseuille, %d fluid particles, t = %.2f s: centre-line speed %.5f m/s vs exact %.5f m/s (%+.3f %%), "
-      "profile RMS error %.3f %% of the peak\n",
-      fluid, sim.time(), centre_sim / centre, centre_exact / centre, 100 * centre_error, 100 * rms);
+      "Poiseuille (%s), dp = %g m, %d fluid particles, t = %.2f s: centre-line speed %.5f m/s vs exact %.5f m/s "
+      "(%+.3f %%), profile RMS error %.3f %% of the peak\n",
+      sim.settings().laminar_form == fluid::LaminarForm::central ? "central form" : "Lo & Shao form", dp, fluid,
+      sim.time(), centre_sim / centre, centre_exact / centre, 100 * errors.centre, 100 * errors.rms);
   EXPECT_EQ(sim.removed_particles(), 0);
   EXPECT_EQ(sim.fluid_inside_walls(), 0u);
-  EXPECT_LT(std::abs(centre_error), 0.02);
-  EXPECT_LT(rms, 0.02);
+  return errors;
+}
+
+}  // namespace
+
+TEST(Poiseuille, SteadyProfileMatchesTheExactSolution) {
+  const ProfileErrors e = steady_profile_errors({});
+  EXPECT_LT(std::abs(e.centre), 0.02);
+  EXPECT_LT(e.rms, 0.02);
+}
+
+// The central form at h = 2.5 dp (walls 5 layers thick to cover its support): at the scene's
+// h = 1.3 dp the kernel sums of a lattice that the central force needs (fourth moments of r_ab)
+// are anisotropic and the centre-line speed is 10 % too fast (docs/validation.md).
+TEST(Poiseuille, CentralFormMatchesTheExactSolution) {
+  const ProfileErrors e = steady_profile_errors({"/viscosity/laminar_form=central", "/smoothing_length_ratio=2.5",
+                                                 "/walls/0/layers=5", "/walls/1/layers=5"});
+  EXPECT_LT(std::abs(e.centre), 0.02);
+  EXPECT_LT(e.rms, 0.02);
 }

@@ -9,7 +9,13 @@
 // force vanish. In the stress form the drift is orders of magnitude smaller, and the correction,
 // which makes S of a rigid rotation exactly zero, reduces it further (figures in
 // docs/validation.md).
+//
+// The central form (a pair force along r_ab, equal and opposite) keeps L to round-off, laminar
+// and laminar + SPS, at the scene's omega = 5 rad/s over its whole run and at 0.5 rad/s over
+// 2 s, on 1 and 2 threads: |dL|/L <= 1e-12 (the double-precision sum of a few thousand terms,
+// each exact to 1e-16 relative, over some 10^4 steps).
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <cmath>
 #include <cstdio>
@@ -22,11 +28,11 @@ using namespace impulse;
 
 namespace {
 
-double angular_momentum_drift(const std::vector<std::string>& overrides) {
+double angular_momentum_drift(const std::vector<std::string>& overrides, double duration = 0.5) {
   Simulation<2> sim(load_scene(IMPULSE_SOURCE_DIR "/scenes/spinning_disc_2d.json", overrides));
   const Vec<2> no_gravity = Vec<2>::Zero();
   const double start = diagnostics::measure_fluid(sim.particles(), no_gravity, 1000.0).angular_momentum_about_centre;
-  while (sim.time() < 0.5) sim.step();
+  while (sim.time() < duration) sim.step();
   EXPECT_EQ(sim.removed_particles(), 0);
   EXPECT_EQ(sim.correction_fallbacks(), 0);  // the disc stays whole: every particle corrected
   const double end = diagnostics::measure_fluid(sim.particles(), no_gravity, 1000.0).angular_momentum_about_centre;
@@ -61,4 +67,20 @@ TEST(SpinningDisc, ArtificialViscosityKeepsAngularMomentumToRoundOff) {
   const double artificial = angular_momentum_drift({"/viscosity={\"model\": \"artificial\", \"alpha\": 0.1}"});
   std::printf("spinning disc, artificial viscosity: %.3e\n", artificial);
   EXPECT_LT(artificial, 1e-12);
+}
+
+TEST(SpinningDisc, CentralFormKeepsAngularMomentumToRoundOff) {
+  const std::vector<std::string> slow = {"/fluid/0/constants/omega=0.5"};
+  for (const char* model : {"laminar", "laminar_sps"})
+    for (const int threads : {1, 2}) {
+      omp_set_num_threads(threads);
+      std::vector<std::string> central = {std::string("/viscosity/model=") + model, "/viscosity/laminar_form=central"};
+      const double fast = angular_momentum_drift(central, 1.0);
+      central.insert(central.end(), slow.begin(), slow.end());
+      const double slow_drift = angular_momentum_drift(central, 2.0);
+      std::printf("spinning disc, central form, %s, %d thread(s): |dL|/L %.3e (omega 5 rad/s, 1 s), %.3e (0.5 rad/s, 2 s)\n",
+                  model, threads, fast, slow_drift);
+      EXPECT_LT(fast, 1e-12) << model << ", " << threads << " thread(s)";
+      EXPECT_LT(slow_drift, 1e-12) << model << ", " << threads << " thread(s)";
+    }
 }

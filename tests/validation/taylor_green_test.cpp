@@ -4,7 +4,9 @@
 // Asserted: the decay rate measured from t = 0 to 0.2, 0.5 and 1 s is within 5 % of 2 nu k^2,
 // with particle shifting on (the scene's setting). Reported beside it: the same vortex without
 // shifting, whose rate is too high (the particles of plain WCSPH line up
-// along the stretching directions and dissipate energy; resolution-independent).
+// along the stretching directions and dissipate energy; resolution-independent). The same
+// assertion for the central laminar form (Monaghan & Cleary), which models nu0 through the same
+// kernel sums as a pair force along r_ab.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -48,5 +50,19 @@ TEST(TaylorGreen, VelocityDecayRate) {
     std::printf("  to t = %.1f s: %.4f 1/s (%+.2f %%) with shifting, %.4f 1/s (%+.2f %%) without\n", times[i],
                 shifted[i], 100 * (shifted[i] / exact_rate - 1), plain[i], 100 * (plain[i] / exact_rate - 1));
     EXPECT_NEAR(shifted[i] / exact_rate, 1.0, 0.05) << "t = " << times[i];
+  }
+}
+
+TEST(TaylorGreen, CentralFormVelocityDecayRate) {
+  const double nu = 0.01, k = 2.0 * pi, exact_rate = 2.0 * nu * k * k;
+  const std::vector<double> times{0.2, 0.5, 1.0};
+  std::size_t particles = 0;
+  const auto rates = decay_rates({"/viscosity/laminar_form=central", "/smoothing_length_ratio=2.5"}, times, particles);
+  std::printf("Taylor-Green, central form, %zu particles, exact 2 nu k^2 = %.4f 1/s; decay rate from t = 0:\n",
+              particles, exact_rate);
+  for (std::size_t i = 0; i < times.size(); ++i) {
+    std::printf("  to t = %.1f s: %.4f 1/s (%+.2f %%) with shifting\n", times[i], rates[i],
+                100 * (rates[i] / exact_rate - 1));
+    EXPECT_NEAR(rates[i] / exact_rate, 1.0, 0.05) << "t = " << times[i];
   }
 }

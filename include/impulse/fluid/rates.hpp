@@ -20,6 +20,7 @@
 #include <span>
 
 #include "impulse/fluid/bonet_lok.hpp"
+#include "impulse/fluid/central_viscosity.hpp"
 #include "impulse/fluid/density_diffusion.hpp"
 #include "impulse/fluid/pair.hpp"
 #include "impulse/fluid/viscosity.hpp"
@@ -41,6 +42,8 @@ struct RatesInput {
   std::span<const Vec<Dim>> viscous_velocity;  // what the viscous terms see (walls mirrored or not)
   std::span<const Mat<Dim>> correction = {};   // L_a, when a correction is on
   std::span<const Mat<Dim>> sps_stress = {};   // tau/rho, for SPS and the stress form
+  std::span<const double> eddy_viscosity = {};  // nu_t, m^2/s, for the central form with SPS
+  std::span<const double> sps_isotropic = {};   // k = (2/3) C_I Delta^2 |S|^2, m^2/s^2, likewise
 };
 
 template <int Dim>
@@ -76,6 +79,22 @@ inline Vec<Dim> viscous_acceleration(const StressViscosity&, const Pair<Dim>& p,
                                      std::size_t a, std::size_t b) {
   const Mat<Dim> stress = in.sps_stress[b] / p.density_b + in.sps_stress[a] / p.density_a;
   return p.mass_b * (stress * p.grad_w);
+}
+
+template <int Dim>
+inline Vec<Dim> viscous_acceleration(const CentralViscosity& model, const Pair<Dim>& p, const RatesInput<Dim>&,
+                                     std::size_t, std::size_t) {
+  return model.acceleration(p);
+}
+
+// The central laminar term with nu0 + the pair's mean eddy viscosity, and the isotropic SPS
+// stress as a pressure (central_viscosity.hpp).
+template <int Dim>
+inline Vec<Dim> viscous_acceleration(const CentralSpsViscosity& model, const Pair<Dim>& p, const RatesInput<Dim>& in,
+                                     std::size_t a, std::size_t b) {
+  const double pair_viscosity = model.laminar.kinematic_viscosity + 0.5 * (in.eddy_viscosity[a] + in.eddy_viscosity[b]);
+  const double isotropic = in.sps_isotropic[a] / p.density_a + in.sps_isotropic[b] / p.density_b;
+  return CentralViscosity::acceleration(p, pair_viscosity) - (p.mass_b * isotropic) * p.grad_w;
 }
 
 // The continuity equation alone (eq. 6, with the density diffusion term when on), for the

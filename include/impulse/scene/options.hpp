@@ -97,6 +97,8 @@ inline constexpr Option laminar_form{
     std::to_array<Choice<fluid::LaminarForm>>({
         {"lo_shao", fluid::LaminarForm::lo_shao, "Lo & Shao (2002), paper eq. (11)"},
         {"stress", fluid::LaminarForm::stress, "the divergence of 2 nu0 S from the velocity gradient"},
+        {"central", fluid::LaminarForm::central,
+         "a central pair force (Monaghan & Cleary): conserves angular momentum exactly"},
     })};
 
 // The value: whether the viscous terms see wall and body particles at the mirrored velocity.

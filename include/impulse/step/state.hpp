@@ -23,6 +23,8 @@ struct Scratch {
   std::vector<Mat<Dim>> correction_matrices;    // L_a, with a Bonet-Lok correction
   std::vector<Mat<Dim>> velocity_gradient;      // SPS, the stress form, vorticity output
   std::vector<Mat<Dim>> viscous_stress;         // tau/rho, SPS and the stress form
+  std::vector<double> eddy_viscosity;           // nu_t, the central form with SPS
+  std::vector<double> sps_isotropic;            // k = (2/3) C_I Delta^2 |S|^2, likewise
   std::vector<Vec<Dim>> shift;                  // particle shifting
   std::vector<double> filtered_density;         // the Shepard filter's result
   std::vector<double> formula_arguments;        // x, y (, z) for the body-force formulas
