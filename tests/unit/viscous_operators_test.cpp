@@ -129,35 +129,48 @@ TEST(LaminarViscosity, ApproximatesTheLaplacianInTheInterior) {
 
 // The central term's kernel sums are fourth moments of r_ab, which a square lattice makes
 // anisotropic when few neighbours are in reach: the error is large at h = 1.3 dp and falls as
-// h/dp grows (figures in docs/validation.md).
+// h/dp grows (figures in docs/validation.md and note 12 of docs/paper-notes.md). Three
+// quadratic fields, with nu (Laplacian(v) + 2 grad div v) exact: a shear along the lattice axes,
+// the same shear turned by 45 degrees (both divergence-free), and one with a divergence.
 TEST(CentralViscosity, ApproximatesTheLaplacianAndTheBulkTermAsTheKernelWidens) {
   const double nu = 1e-3;
-  const Vec<2> exact = nu * (Vec<2>(2, 2) + 2 * Vec<2>(-1, 0));
-  std::vector<double> errors;
-  for (const double h_over_dp : {1.3, 2.0, 2.5, 3.0}) {
-    const int n = 40;
-    Patch patch(n, 0.0, h_over_dp);
-    auto& p = patch.particles;
-    for (std::size_t i = 0; i < p.size(); ++i) {  // u = y^2, v = x^2 - x y: Laplacian (2, 2), grad div = (-1, 0)
-      const Vec<2>& x = p.position[i];
-      p.velocity[i] = Vec<2>(x.y() * x.y(), x.x() * x.x() - x.x() * x.y());
+  struct Field {
+    const char* name;
+    Vec<2> (*velocity)(const Vec<2>&);
+    Vec<2> exact;  // / nu
+  };
+  const Field fields[] = {
+      {"u = y^2", [](const Vec<2>& x) { return Vec<2>(x.y() * x.y(), 0.0); }, Vec<2>(2, 0)},
+      {"u = x^2, v = -2 x y", [](const Vec<2>& x) { return Vec<2>(x.x() * x.x(), -2 * x.x() * x.y()); }, Vec<2>(2, 0)},
+      {"u = y^2, v = x^2 - x y",  // Laplacian (2, 2), grad div = (-1, 0)
+       [](const Vec<2>& x) { return Vec<2>(x.y() * x.y(), x.x() * x.x() - x.x() * x.y()); }, Vec<2>(0, 2)},
+  };
+  for (const Field& field : fields) {
+    std::vector<double> errors;
+    for (const double h_over_dp : {1.3, 2.0, 2.5, 3.0}) {
+      const int n = 40;
+      Patch patch(n, 0.0, h_over_dp);
+      auto& p = patch.particles;
+      for (std::size_t i = 0; i < p.size(); ++i) p.velocity[i] = field.velocity(p.position[i]);
+      std::vector<double> drho(p.size()), signal(p.size());
+      std::vector<Vec<2>> acceleration(p.size());
+      fluid::RatesInput<2> in{p.position,    p.velocity, p.density, p.pressure,
+                              p.sound_speed, p.mass,     p.kind,    p.velocity};
+      fluid::continuity_and_momentum<2, fluid::NoCorrection>(patch.kernel, fluid::CentralViscosity{nu}, open_space,
+                                                             patch.neighbours, in, Vec<2>::Zero(),
+                                                             fluid::RatesOutput<2>{drho, acceleration, signal});
+      const Vec<2> exact = nu * field.exact;
+      double worst = 0.0;
+      const double reach = patch.kernel.support_radius() / patch.dp;
+      for (std::size_t i = 0; i < p.size(); ++i)
+        if (patch.depth(i, n) > reach + 0.5) worst = std::max(worst, (acceleration[i] - exact).norm() / exact.norm());
+      std::printf("central term, %s, lattice interior, h = %.1f dp: worst relative error %.3e\n", field.name,
+                  h_over_dp, worst);
+      errors.push_back(worst);
     }
-    std::vector<double> drho(p.size()), signal(p.size());
-    std::vector<Vec<2>> acceleration(p.size());
-    fluid::RatesInput<2> in{p.position, p.velocity, p.density, p.pressure, p.sound_speed, p.mass, p.kind, p.velocity};
-    fluid::continuity_and_momentum<2, fluid::NoCorrection>(patch.kernel, fluid::CentralViscosity{nu}, open_space,
-                                                           patch.neighbours, in, Vec<2>::Zero(),
-                                                           fluid::RatesOutput<2>{drho, acceleration, signal});
-    double worst = 0.0;
-    const double reach = patch.kernel.support_radius() / patch.dp;
-    for (std::size_t i = 0; i < p.size(); ++i)
-      if (patch.depth(i, n) > reach + 0.5) worst = std::max(worst, (acceleration[i] - exact).norm() / exact.norm());
-    std::printf("central term vs nu (Laplacian(v) + 2 grad div v), lattice interior, h = %.1f dp: worst relative error %.3e\n",
-                h_over_dp, worst);
-    errors.push_back(worst);
+    EXPECT_GT(errors[0], 0.1) << field.name;  // the anisotropy at h = 1.3 dp: a change here is news
+    for (std::size_t i = 1; i < errors.size(); ++i) EXPECT_LT(errors[i], errors[i - 1]) << field.name;
   }
-  EXPECT_GT(errors[0], 0.1);  // the anisotropy at h = 1.3 dp: a change here is news
-  for (std::size_t i = 1; i < errors.size(); ++i) EXPECT_LT(errors[i], errors[i - 1]);
 }
 
 // Sum_a m_a a_a and sum_a m_a r_a x a_a over a jittered patch with random velocities, against the

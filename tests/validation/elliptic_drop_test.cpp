@@ -4,7 +4,8 @@
 // b(t) = sqrt(sum m y^2 (t) / sum m y^2 (0)) (b(0) = 1 m). The largest |y| of the particles,
 // scaled the same way, is reported beside it.
 // Asserted: within 0.5 % at 1, 2, 3, 4 ms (the paper: 0.55 % at 4 ms) for artificial viscosity,
-// laminar, and laminar + Bonet-Lok correction; the run stays stable to 8 ms (the paper's went
+// laminar (Lo & Shao and central forms), and laminar + Bonet-Lok correction; the run stays
+// stable to 8 ms (the paper's went
 // unstable after 4 ms) with the error there reported and below 2 %.
 #include <gtest/gtest.h>
 
@@ -40,14 +41,23 @@ Moments measure(const ParticleSet<2>& p) {
   return m;
 }
 
+// A shipped scene, with the overrides of the variant.
+struct Variant {
+  std::string scene;
+  std::vector<std::string> overrides;
+  std::string label() const { return scene + (overrides.empty() ? "" : " " + overrides.front()); }
+};
+
+void PrintTo(const Variant& v, std::ostream* out) { *out << v.label(); }
+
 }  // namespace
 
-class EllipticDrop : public ::testing::TestWithParam<std::string> {};
+class EllipticDrop : public ::testing::TestWithParam<Variant> {};
 
 TEST_P(EllipticDrop, SemiMajorAxisFollowsTheExactSolution) {
   auto exact =
       reference::read_reference_csv(IMPULSE_SOURCE_DIR "/tests/data/monaghan1994_elliptical_drop_analytical.csv");
-  Simulation<2> sim(load_scene(IMPULSE_SOURCE_DIR "/scenes/" + GetParam() + ".json"));
+  Simulation<2> sim(load_scene(IMPULSE_SOURCE_DIR "/scenes/" + GetParam().scene + ".json", GetParam().overrides));
   const Moments start = measure(sim.particles());
   std::vector<double> t{0.0}, b{1.0}, b_max{1.0};
   while (sim.time() < 0.008) {
@@ -63,7 +73,7 @@ TEST_P(EllipticDrop, SemiMajorAxisFollowsTheExactSolution) {
     const double w = (time - t[k - 1]) / (t[k] - t[k - 1]);
     return series[k - 1] + w * (series[k] - series[k - 1]);
   };
-  std::printf("%s: %zu particles, %lld steps to %.4f s, %lld Bonet-Lok fallbacks at the end\n", GetParam().c_str(),
+  std::printf("%s: %zu particles, %lld steps to %.4f s, %lld Bonet-Lok fallbacks at the end\n", GetParam().label().c_str(),
               sim.particles().size(), static_cast<long long>(sim.step_count()), sim.time(),
               static_cast<long long>(sim.correction_fallbacks()));
   for (std::size_t k = 0; k < exact["t_s"].size(); ++k) {
@@ -85,5 +95,6 @@ TEST_P(EllipticDrop, SemiMajorAxisFollowsTheExactSolution) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Variants, EllipticDrop,
-                         ::testing::Values("elliptic_drop_artificial_2d", "elliptic_drop_laminar_2d",
-                                           "elliptic_drop_2d"));
+                         ::testing::Values(Variant{"elliptic_drop_artificial_2d", {}},
+                                           Variant{"elliptic_drop_laminar_2d", {}}, Variant{"elliptic_drop_2d", {}},
+                                           Variant{"elliptic_drop_laminar_2d", {"/viscosity/laminar_form=central"}}));

@@ -86,8 +86,10 @@ TEST(CylinderEntry, CoupledPenetrationFollowsTheExperiment) {
   EXPECT_EQ(sim.fluid_inside_walls(), 0u);
 }
 
-TEST(ScottRussell, PrescribedWaveTravelsAtTheSolitaryCelerity) {
-  const auto settings = load_scene(IMPULSE_SOURCE_DIR "/scenes/scott_russell_2d.json");
+namespace {
+
+void expect_solitary_celerity(const std::vector<std::string>& overrides) {
+  const auto settings = load_scene(IMPULSE_SOURCE_DIR "/scenes/scott_russell_2d.json", overrides);
   const double depth = 0.21;
   const std::vector<double> gauges{0.9, 1.2, 1.5};
   Simulation<2> sim(settings);
@@ -127,8 +129,19 @@ TEST(ScottRussell, PrescribedWaveTravelsAtTheSolitaryCelerity) {
   EXPECT_NEAR(celerity / theory, 1.0, 0.10);
 }
 
-TEST(SlidingWedge, PrescribedSurfaceExtremesAtOneSecond) {
-  const auto settings = load_scene(IMPULSE_SOURCE_DIR "/scenes/sliding_wedge_2d.json");
+}  // namespace
+
+TEST(ScottRussell, PrescribedWaveTravelsAtTheSolitaryCelerity) { expect_solitary_celerity({}); }
+
+// The scene's laminar + SPS viscosity in the central form (which takes no correction).
+const std::vector<std::string> central_sps = {"/viscosity/laminar_form=central", "/viscosity/correction=none"};
+
+TEST(ScottRussell, CentralFormWaveTravelsAtTheSolitaryCelerity) { expect_solitary_celerity(central_sps); }
+
+namespace {
+
+void expect_surface_extremes(const std::vector<std::string>& overrides) {
+  const auto settings = load_scene(IMPULSE_SOURCE_DIR "/scenes/sliding_wedge_2d.json", overrides);
   const auto scalars =
       reference::read_reference_csv(IMPULSE_SOURCE_DIR "/tests/data/heinrich1992_free_surface_scalars.csv");
   auto value_of = [&](const std::string& quantity) {
@@ -159,3 +172,8 @@ TEST(SlidingWedge, PrescribedSurfaceExtremesAtOneSecond) {
   // (tests/data/heinrich1992_free_surface_scalars.csv); docs/validation.md gives the figures.
   EXPECT_NEAR(lowest, lowest_reference, 0.03);
 }
+
+}  // namespace
+
+TEST(SlidingWedge, PrescribedSurfaceExtremesAtOneSecond) { expect_surface_extremes({}); }
+TEST(SlidingWedge, CentralFormSurfaceExtremesAtOneSecond) { expect_surface_extremes(central_sps); }

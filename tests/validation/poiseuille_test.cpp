@@ -62,9 +62,30 @@ TEST(Poiseuille, SteadyProfileMatchesTheExactSolution) {
 // The central form at h = 2.5 dp (walls 5 layers thick to cover its support): at the scene's
 // h = 1.3 dp the kernel sums of a lattice that the central force needs (fourth moments of r_ab)
 // are anisotropic and the centre-line speed is 10 % too fast (docs/validation.md).
+const std::vector<std::string> central_form = {"/viscosity/laminar_form=central", "/smoothing_length_ratio=2.5",
+                                               "/walls/0/layers=5", "/walls/1/layers=5"};
+
 TEST(Poiseuille, CentralFormMatchesTheExactSolution) {
-  const ProfileErrors e = steady_profile_errors({"/viscosity/laminar_form=central", "/smoothing_length_ratio=2.5",
-                                                 "/walls/0/layers=5", "/walls/1/layers=5"});
+  const ProfileErrors e = steady_profile_errors(central_form);
   EXPECT_LT(std::abs(e.centre), 0.02);
   EXPECT_LT(e.rms, 0.02);
+}
+
+// Long (minutes; not in the default run): the central form at dp = H/20, H/40, H/80 with h/dp
+// fixed, and the observed order of the centre-line error.
+//   ./build/tests/poiseuille_test --gtest_also_run_disabled_tests --gtest_filter='*ThreeSpacings*'
+TEST(Poiseuille, DISABLED_CentralFormAtThreeSpacings) {
+  std::vector<double> errors;
+  for (const double dp : {0.005, 0.0025, 0.00125}) {
+    std::vector<std::string> overrides = central_form;
+    overrides.push_back("/particle_spacing=" + std::to_string(dp));
+    if (dp > 0.004)  // the periodic cell must hold three kernel reaches
+      overrides.insert(overrides.end(), {"/domain/max=[0.1, 0.1]", "/fluid/0/box/max=[0.1, 0.1]",
+                                         "/walls/0/polyline=[[0, 0], [0.1, 0]]", "/walls/1/polyline=[[0, 0.1], [0.1, 0.1]]"});
+    const ProfileErrors e = steady_profile_errors(overrides);
+    EXPECT_LT(std::abs(e.centre), 0.02) << "dp = " << dp;
+    errors.push_back(std::abs(e.centre));
+  }
+  std::printf("observed order of the centre-line error: %.2f (H/20 to H/40), %.2f (H/40 to H/80)\n",
+              std::log2(errors[0] / errors[1]), std::log2(errors[1] / errors[2]));
 }

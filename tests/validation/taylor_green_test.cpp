@@ -53,16 +53,33 @@ TEST(TaylorGreen, VelocityDecayRate) {
   }
 }
 
-TEST(TaylorGreen, CentralFormVelocityDecayRate) {
+namespace {
+
+// The central form at h = 2.5 dp: at the scene's 2 dp the early decay is 6 % fast, while the
+// particles still stand on the initial lattice, whose fourth kernel moments are anisotropic
+// (docs/validation.md).
+void expect_central_form_decay(double dp) {
   const double nu = 0.01, k = 2.0 * pi, exact_rate = 2.0 * nu * k * k;
   const std::vector<double> times{0.2, 0.5, 1.0};
   std::size_t particles = 0;
-  const auto rates = decay_rates({"/viscosity/laminar_form=central", "/smoothing_length_ratio=2.5"}, times, particles);
-  std::printf("Taylor-Green, central form, %zu particles, exact 2 nu k^2 = %.4f 1/s; decay rate from t = 0:\n",
+  const auto rates = decay_rates(
+      {"/viscosity/laminar_form=central", "/smoothing_length_ratio=2.5", "/particle_spacing=" + std::to_string(dp)},
+      times, particles);
+  std::printf("Taylor-Green, central form, h = 2.5 dp, %zu particles, exact 2 nu k^2 = %.4f 1/s; decay rate from t = 0:\n",
               particles, exact_rate);
   for (std::size_t i = 0; i < times.size(); ++i) {
     std::printf("  to t = %.1f s: %.4f 1/s (%+.2f %%) with shifting\n", times[i], rates[i],
                 100 * (rates[i] / exact_rate - 1));
-    EXPECT_NEAR(rates[i] / exact_rate, 1.0, 0.05) << "t = " << times[i];
+    EXPECT_NEAR(rates[i] / exact_rate, 1.0, 0.05) << "t = " << times[i] << ", dp = " << dp;
   }
+}
+
+}  // namespace
+
+TEST(TaylorGreen, CentralFormVelocityDecayRate) { expect_central_form_decay(0.02); }
+
+// Long (minutes; not in the default run): the same at dp = L/25 and L/100.
+//   ./build/tests/taylor_green_test --gtest_also_run_disabled_tests --gtest_filter='*ThreeSpacings*'
+TEST(TaylorGreen, DISABLED_CentralFormAtThreeSpacings) {
+  for (const double dp : {0.04, 0.01}) expect_central_form_decay(dp);
 }
