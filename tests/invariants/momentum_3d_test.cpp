@@ -90,6 +90,26 @@ INSTANTIATE_TEST_SUITE_P(
                        ::testing::Values(IntegratorType::predictor_corrector, IntegratorType::verlet,
                                          IntegratorType::kick_drift_kick)));
 
+// The central laminar form (note 12 of docs/paper-notes.md), laminar and laminar + SPS, through
+// the same code in 3D: every viscous pair force is central, so both momenta stay to round-off.
+TEST(Momentum3dCentralViscosity, IsConservedToRoundOff) {
+  for (const auto model : {fluid::ViscosityModel::laminar, fluid::ViscosityModel::laminar_sps}) {
+    Settings<3> settings = colliding_blocks_3d(KernelType::wendland_c2, IntegratorType::predictor_corrector);
+    settings.viscosity = model;
+    settings.laminar_form = fluid::LaminarForm::central;
+    settings.kinematic_viscosity = 0.01;
+    settings.sps.filter_width = settings.particle_spacing;
+    Simulation<3> sim(settings, blocks(settings));
+    const Totals before = totals(sim.particles());
+    for (int n = 0; n < 60; ++n) sim.step();
+    const Totals after = totals(sim.particles());
+    EXPECT_LT(after.kinetic_energy, 0.99 * before.kinetic_energy) << "the blocks did not interact";
+    EXPECT_LT((after.momentum - before.momentum).norm(), 1e-13 * before.scale);
+    EXPECT_LT((after.angular_momentum - before.angular_momentum).norm(), 1e-13 * before.scale)
+        << "before " << before.angular_momentum.transpose() << ", after " << after.angular_momentum.transpose();
+  }
+}
+
 // A 3D scene from a file is refused with a clear message until the scene geometry is 3D.
 TEST(Setup3d, SceneGeometryIsRefusedWithAMessage) {
   const Settings<3> settings = colliding_blocks_3d(KernelType::wendland_c2, IntegratorType::verlet);

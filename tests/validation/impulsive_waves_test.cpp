@@ -177,3 +177,24 @@ void expect_surface_extremes(const std::vector<std::string>& overrides) {
 
 TEST(SlidingWedge, PrescribedSurfaceExtremesAtOneSecond) { expect_surface_extremes({}); }
 TEST(SlidingWedge, CentralFormSurfaceExtremesAtOneSecond) { expect_surface_extremes(central_sps); }
+
+// Long (minutes; not in the default run): both cases with the other laminar forms, for the
+// comparison table of docs/validation.md.
+//   ./build/tests/impulsive_waves_test --gtest_also_run_disabled_tests --gtest_filter='*OtherLaminarForms*'
+const std::vector<std::vector<std::string>> other_laminar_forms = {
+    {"/viscosity/laminar_form=lo_shao", "/viscosity/correction=none"},
+    {"/viscosity/laminar_form=stress", "/viscosity/correction=none"},
+    {"/viscosity/laminar_form=stress", "/viscosity/correction=bonet_lok"}};
+
+TEST(ScottRussell, DISABLED_OtherLaminarForms) {
+  for (const auto& form : other_laminar_forms) {
+    std::printf("%s, %s:\n", form[0].c_str(), form[1].c_str());
+    expect_solitary_celerity(form);
+  }
+}
+TEST(SlidingWedge, DISABLED_OtherLaminarForms) {
+  for (const auto& form : other_laminar_forms) {
+    std::printf("%s, %s:\n", form[0].c_str(), form[1].c_str());
+    expect_surface_extremes(form);
+  }
+}
