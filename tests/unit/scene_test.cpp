@@ -130,6 +130,11 @@ INSTANTIATE_TEST_SUITE_P(
             "correction_with_artificial", "/viscosity", R"({"model": "artificial", "correction": "bonet_lok"})",
             "test.json: /viscosity/correction: \"bonet_lok\" corrects the laminar and SPS viscous terms, which the "
             "\"artificial\" model does not have; use \"bonet_lok_all\" to correct every gradient, or a laminar model"},
+        BadInput{"correction_with_central", "/viscosity",
+                 R"({"model": "laminar_sps", "laminar_form": "central", "correction": "bonet_lok_all"})",
+                 "test.json: /viscosity/correction: the \"central\" laminar form conserves angular momentum without a "
+                 "correction, and a corrected gradient would turn its pair force off the line between the particles; "
+                 "use \"none\", or another \"laminar_form\""},
         BadInput{"bad_formula", "/fluid/0/velocity", R"(["-100*x", "100*(y"])",
                  "test.json: /fluid/0/velocity/1: cannot parse the formula \"100*(y\": Missing parenthesis (at "
                  "character 6; names available: x, y)"},
