@@ -53,8 +53,6 @@ struct CentralSpsViscosity {
 template <int Dim>
 void eddy_viscosity(const SpsConstants& c, std::span<const Kind> kind, std::span<const Mat<Dim>> velocity_gradient,
                     std::span<double> eddy_viscosity, std::span<double> sps_isotropic) {
-  const double smagorinsky2 = (c.smagorinsky * c.filter_width) * (c.smagorinsky * c.filter_width);
-  const double isotropic = 2.0 / 3.0 * c.blin * c.filter_width * c.filter_width;
   const auto n = static_cast<std::int64_t>(kind.size());
 #pragma omp parallel for schedule(static)
   for (std::int64_t a = 0; a < n; ++a) {
@@ -62,10 +60,9 @@ void eddy_viscosity(const SpsConstants& c, std::span<const Kind> kind, std::span
       eddy_viscosity[a] = sps_isotropic[a] = 0.0;
       continue;
     }
-    const Mat<Dim> S = 0.5 * (velocity_gradient[a] + velocity_gradient[a].transpose());
-    const double S_norm2 = 2.0 * S.squaredNorm();  // |S|^2 = 2 S:S
-    eddy_viscosity[a] = smagorinsky2 * std::sqrt(S_norm2);
-    sps_isotropic[a] = isotropic * S_norm2;
+    const double strain_rate2 = StrainRate<Dim>(velocity_gradient[a]).norm2;
+    eddy_viscosity[a] = c.eddy_viscosity(strain_rate2);
+    sps_isotropic[a] = c.isotropic(strain_rate2);
   }
 }
 

@@ -20,6 +20,24 @@ struct SpsConstants {
   double smagorinsky = 0.12;  // C_s
   double blin = 0.0066;       // C_I
   double filter_width = 0.0;  // Delta, m: a scene's is dp unless it gives another (scene/load_viscosity.cpp)
+
+  // nu_t = (C_s Delta)^2 |S|, m^2/s, from |S|^2.
+  double eddy_viscosity(double strain_rate2) const {
+    const double length = smagorinsky * filter_width;
+    return length * length * std::sqrt(strain_rate2);
+  }
+  // k = (2/3) C_I Delta^2 |S|^2, m^2/s^2: the isotropic part tau_iso / rho = -k I.
+  double isotropic(double strain_rate2) const { return 2.0 / 3.0 * blin * filter_width * filter_width * strain_rate2; }
+};
+
+// S = (grad v + grad v^T) / 2 and |S|^2 = 2 S:S.
+template <int Dim>
+struct StrainRate {
+  Mat<Dim> S;
+  double norm2;
+
+  explicit StrainRate(const Mat<Dim>& velocity_gradient)
+      : S(0.5 * (velocity_gradient + velocity_gradient.transpose())), norm2(2.0 * S.squaredNorm()) {}
 };
 
 struct LaminarSpsViscosity {
@@ -46,8 +64,6 @@ struct StressViscosity {
 template <int Dim>
 void viscous_stress(double laminar_viscosity, const SpsConstants& c, std::span<const Kind> kind,
                     std::span<const Mat<Dim>> velocity_gradient, std::span<Mat<Dim>> stress_over_density) {
-  const double smagorinsky2 = (c.smagorinsky * c.filter_width) * (c.smagorinsky * c.filter_width);
-  const double isotropic = 2.0 / 3.0 * c.blin * c.filter_width * c.filter_width;
   const auto n = static_cast<std::int64_t>(kind.size());
 #pragma omp parallel for schedule(static)
   for (std::int64_t a = 0; a < n; ++a) {
@@ -55,11 +71,9 @@ void viscous_stress(double laminar_viscosity, const SpsConstants& c, std::span<c
       stress_over_density[a].setZero();
       continue;
     }
-    const Mat<Dim> S = 0.5 * (velocity_gradient[a] + velocity_gradient[a].transpose());
-    const double S_norm2 = 2.0 * S.squaredNorm();  // |S|^2 = 2 S:S
-    const double eddy_viscosity = smagorinsky2 * std::sqrt(S_norm2);
-    stress_over_density[a] =
-        2.0 * (laminar_viscosity + eddy_viscosity) * S - isotropic * S_norm2 * Mat<Dim>::Identity();
+    const StrainRate<Dim> strain(velocity_gradient[a]);
+    stress_over_density[a] = 2.0 * (laminar_viscosity + c.eddy_viscosity(strain.norm2)) * strain.S -
+                             c.isotropic(strain.norm2) * Mat<Dim>::Identity();
   }
 }
 
