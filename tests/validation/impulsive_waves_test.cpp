@@ -179,7 +179,8 @@ TEST(SlidingWedge, PrescribedSurfaceExtremesAtOneSecond) { expect_surface_extrem
 TEST(SlidingWedge, CentralFormSurfaceExtremesAtOneSecond) { expect_surface_extremes(central_sps); }
 
 // Long (minutes; not in the default run): both cases with the other laminar forms, for the
-// comparison table of docs/validation.md.
+// comparison table of docs/validation.md, under the same assertions; the Bonet-Lok corrected
+// stress form fails the Scott Russell celerity (docs/validation.md, "Which laminar form").
 //   ./build/tests/impulsive_waves_test --gtest_also_run_disabled_tests --gtest_filter='*OtherLaminarForms*'
 const std::vector<std::vector<std::string>> other_laminar_forms = {
     {"/viscosity/laminar_form=lo_shao", "/viscosity/correction=none"},
