@@ -10,6 +10,7 @@ endfunction()
 
 impulse_test(kernels_test unit unit/kernels_test.cpp)
 impulse_test(neighbours_test unit unit/neighbours_test.cpp)
+impulse_test(parallel_test unit unit/parallel_test.cpp)
 impulse_test(eos_test unit unit/eos_test.cpp)
 impulse_test(scene_test unit unit/scene_test.cpp)
 impulse_test(options_test unit unit/options_test.cpp)

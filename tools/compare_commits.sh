@@ -3,23 +3,26 @@
 # one thread with each build and compares every file the runs write (frames, collections,
 # diagnostics.csv, body CSVs, measurements) byte for byte.
 #
-#   tools/compare_commits.sh OLD [NEW] [--steps N]
+#   tools/compare_commits.sh OLD [NEW] [--steps N] [--threads N]
 #
 # OLD and NEW are each a commit (built here in a worktree under build-compare/) or the path of an
 # `impulse` binary; NEW defaults to ./build/impulse. Prints one line per scene and exits non-zero
-# if any scene differs.
+# if any scene differs. --threads runs both builds on N threads instead (results do not depend
+# on the thread count, so a build must match the other on any).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$(pwd)
 steps=200
+threads=1
 args=()
 while [ $# -gt 0 ]; do
   case "$1" in
     --steps) steps=$2; shift 2 ;;
+    --threads) threads=$2; shift 2 ;;
     *) args+=("$1"); shift ;;
   esac
 done
-[ ${#args[@]} -ge 1 ] || { echo "usage: $0 OLD [NEW] [--steps N]" >&2; exit 2; }
+[ ${#args[@]} -ge 1 ] || { echo "usage: $0 OLD [NEW] [--steps N] [--threads N]" >&2; exit 2; }
 old=${args[0]}
 new=${args[1]:-build/impulse}
 work="$root/build-compare"
@@ -44,14 +47,14 @@ old_bin=$(binary_for "$old")
 new_bin=$(binary_for "$new")
 echo "old: $old_bin"
 echo "new: $new_bin"
-echo "$steps steps of every shipped scene on 1 thread"
+echo "$steps steps of every shipped scene on $threads thread(s)"
 differ=0
 for scene in scenes/*.json; do
   name=$(basename "$scene" .json)
   for side in old new; do
     bin=${side}_bin
     rm -rf "$work/out-$side/$name"
-    OMP_NUM_THREADS=1 "${!bin}" run "$scene" --threads 1 --max-steps "$steps" --quiet \
+    OMP_NUM_THREADS=$threads "${!bin}" run "$scene" --threads "$threads" --max-steps "$steps" --quiet \
       --out "$work/out-$side/$name" > "$work/out-$side-$name.log" 2>&1 || echo "$name: the $side build failed (see $work/out-$side-$name.log)"
   done
   files=$(cd "$work/out-old/$name" && find . -type f ! -name '*.bin' | sort)

@@ -7,25 +7,12 @@
 #include "impulse/errors.hpp"
 #include "impulse/fluid/particle_shifting.hpp"
 #include "impulse/integrators/time_step.hpp"
+#include "impulse/parallel.hpp"
 #include "impulse/step/passes.hpp"
 
 namespace impulse::passes {
 
-namespace {
-
-// The lowest index i < n with found(i), or n: searched on all threads, the same answer for any
-// thread count (a min-reduction).
-template <class Predicate>
-std::size_t first_where(std::size_t n, Predicate&& found) {
-  const auto count = static_cast<std::int64_t>(n);
-  std::int64_t first = count;
-#pragma omp parallel for reduction(min : first) schedule(static)
-  for (std::int64_t i = 0; i < count; ++i)
-    if (found(static_cast<std::size_t>(i))) first = std::min(first, i);
-  return static_cast<std::size_t>(first);
-}
-
-}  // namespace
+using parallel::first_where;
 
 template <int Dim>
 double next_time_step(const State<Dim>& s, const Methods<Dim>& m) {
@@ -90,7 +77,9 @@ template <int Dim>
 void shift_particles(State<Dim>& s, const Methods<Dim>& m) {
   auto& p = s.particles;
   double largest_speed2 = 0.0;
-  for (std::size_t a = 0; a < p.size(); ++a)
+  const auto n = static_cast<std::int64_t>(p.size());
+#pragma omp parallel for reduction(max : largest_speed2) schedule(static)
+  for (std::int64_t a = 0; a < n; ++a)
     if (p.kind[a] == Kind::fluid) largest_speed2 = std::max(largest_speed2, p.velocity[a].squaredNorm());
   const double diffusion_length2 =
       m.settings.particle_shifting * m.settings.smoothing_length() * std::sqrt(largest_speed2) * s.dt;
@@ -102,7 +91,8 @@ void shift_particles(State<Dim>& s, const Methods<Dim>& m) {
                                     diffusion_length2, shift);
       },
       m.kernel, m.space);
-  for (std::size_t a = 0; a < p.size(); ++a) p.position[a] += shift[a];
+#pragma omp parallel for schedule(static)
+  for (std::int64_t a = 0; a < n; ++a) p.position[a] += shift[a];
   wrap_periodic_positions(s, m);
   s.rates_current = false;
 }
@@ -112,12 +102,18 @@ void remove_escaped_particles(State<Dim>& s, const Methods<Dim>& m) {
   const auto& p = s.particles;
   auto escaped = [&](std::size_t i) { return p.kind[i] == Kind::fluid && !m.settings.domain.contains(p.position[i]); };
   if (first_where(p.size(), escaped) == p.size()) return;  // the common case: nothing allocated
-  std::vector<std::uint32_t> order;
-  for (std::size_t i = 0; i < p.size(); ++i)
-    if (escaped(i))
-      ++s.removed;
-    else
-      order.push_back(static_cast<std::uint32_t>(i));
+  // The kept particles in their order: each one's new index is the number kept before it.
+  const auto n = static_cast<std::int64_t>(p.size());
+  std::vector<std::uint32_t> kept_through(p.size());
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < n; ++i) kept_through[i] = escaped(static_cast<std::size_t>(i)) ? 0 : 1;
+  parallel::inclusive_scan(std::span<std::uint32_t>(kept_through));
+  const std::uint32_t kept = kept_through.back();
+  std::vector<std::uint32_t> order(kept);
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < n; ++i)
+    if (!escaped(static_cast<std::size_t>(i))) order[kept_through[i] - 1] = static_cast<std::uint32_t>(i);
+  s.removed += static_cast<std::int64_t>(p.size() - kept);
   s.particles.permute(order);  // every reordered field of the registry (particles.hpp)
 }
 

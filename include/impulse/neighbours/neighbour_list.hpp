@@ -17,6 +17,7 @@
 
 #include "impulse/boundaries/periodic.hpp"
 #include "impulse/neighbours/cell_grid.hpp"
+#include "impulse/parallel.hpp"
 
 namespace impulse {
 
@@ -49,12 +50,8 @@ class NeighbourList {
 
   // The permutation that sorts particles by cell: new index n takes old index order[n].
   std::vector<std::uint32_t> cell_order(std::span<const Vec<Dim>> position) const {
-    const std::vector<std::uint32_t> cell = cell_indices(position);
-    std::vector<std::uint32_t> start(grid_.cell_count() + 1, 0);
-    for (std::size_t i = 0; i < position.size(); ++i) ++start[cell[i] + 1];
-    for (std::size_t c = 1; c < start.size(); ++c) start[c] += start[c - 1];
-    std::vector<std::uint32_t> order(position.size());
-    for (std::size_t i = 0; i < position.size(); ++i) order[start[cell[i]]++] = static_cast<std::uint32_t>(i);
+    std::vector<std::uint32_t> order, start;
+    parallel::stable_counting_sort(cell_indices(position), grid_.cell_count(), order, start);
     return order;
   }
 
@@ -62,14 +59,21 @@ class NeighbourList {
   void build(std::span<const Vec<Dim>> position) {
     const std::size_t n = position.size();
     reference_position_.assign(position.begin(), position.end());
-    cell_start_.assign(grid_.cell_count() + 1, 0);
     const std::vector<std::uint32_t> cell = cell_indices(position);
-    for (std::size_t i = 0; i < n; ++i) {
-      if (i > 0 && cell[i] < cell[i - 1])
-        throw std::logic_error("NeighbourList::build: the particles are not in cell order (see cell_order)");
-      ++cell_start_[cell[i] + 1];
+    if (parallel::first_where(n, [&](std::size_t i) { return i > 0 && cell[i] < cell[i - 1]; }) != n)
+      throw std::logic_error("NeighbourList::build: the particles are not in cell order (see cell_order)");
+    // cell_start_[c] is the first particle in a cell >= c: particle i is it for the cells after
+    // its predecessor's cell up to its own (and the end, n, for the cells after the last one),
+    // so every entry is written once.
+    const auto cells = static_cast<std::uint32_t>(grid_.cell_count());
+    cell_start_.resize(std::size_t{cells} + 1);
+    const auto count = static_cast<std::int64_t>(n);
+#pragma omp parallel for schedule(static)
+    for (std::int64_t i = 0; i <= count; ++i) {
+      const std::uint32_t from = i == 0 ? 0 : cell[i - 1] + 1;
+      const std::uint32_t to = i == count ? cells : cell[i];
+      for (std::uint32_t c = from; c <= to; ++c) cell_start_[c] = static_cast<std::uint32_t>(i);
     }
-    for (std::size_t c = 1; c < cell_start_.size(); ++c) cell_start_[c] += cell_start_[c - 1];
 
     // Two sweeps over the same candidates: count, then fill the exact-size list in place (no
     // per-thread copies, so the list's memory is its entries once). About half the candidates
@@ -84,14 +88,13 @@ class NeighbourList {
       });
     };
     offset_.assign(n + 1, 0);
-    const auto count = static_cast<std::int64_t>(n);
 #pragma omp parallel for schedule(static)
     for (std::int64_t i = 0; i < count; ++i) {
       std::size_t found = 0;
       for_each_candidate(static_cast<std::size_t>(i), [&](std::uint32_t, std::size_t within) { found += within; });
       offset_[i + 1] = found;
     }
-    for (std::size_t i = 0; i < n; ++i) offset_[i + 1] += offset_[i];
+    parallel::inclusive_scan(std::span<std::size_t>(offset_));
     index_.resize(offset_[n]);
 #pragma omp parallel for schedule(static)
     for (std::int64_t i = 0; i < count; ++i) {
