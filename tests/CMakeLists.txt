@@ -72,3 +72,8 @@ impulse_test(motion_test unit bodies/motion_test.cpp)
 impulse_test(floating_bodies_test validation validation/floating_bodies_test.cpp)
 impulse_test(fluid_sampler_test unit diagnostics/fluid_sampler_test.cpp)
 impulse_test(impulsive_waves_test validation validation/impulsive_waves_test.cpp)
+
+# The tests' threads wait as the program's do (src/cli/thread_wait.hpp): a bounded spin, so
+# tests that share the machine with other work do not spin away its cores.
+get_property(impulse_tests DIRECTORY PROPERTY TESTS)
+set_tests_properties(${impulse_tests} PROPERTIES ENVIRONMENT "GOMP_SPINCOUNT=${IMPULSE_SPIN_COUNT}")

@@ -12,6 +12,12 @@
 #                                            --set /density_filter/delta_sph=0 to time the pair
 #                                            pass without density diffusion, --threads is not
 #                                            accepted (THREADS=1 in the environment instead)
+#   tools/bench_throughput.sh --shared [END] [impulse run options...]
+#                                            a run on a shared machine: the same 2-thread run
+#                                            (dp = 0.02 m to END s of simulated time, default
+#                                            0.1) alone, two at once, and beside a CPU-bound
+#                                            busy loop; prints each wall time (the whole
+#                                            process, from outside) and its ratio to alone
 set -euo pipefail
 here="$(cd "$(dirname "$0")/.." && pwd)"
 impulse="${IMPULSE:-$here/build/impulse}"
@@ -30,6 +36,37 @@ run() {  # threads dp extra-args...
       END { printf "%-8s %-7s %10s %8s %8s %10s %14s %14s\n", dp, threads, particles, steps, evals, wall, ps, pfe }'
 }
 
+if [ "${1:-}" = "--shared" ]; then
+  end=0.1
+  if [ $# -ge 2 ] && [ "${2#-}" = "$2" ]; then end=$2; shift 2; else shift; fi
+  timed() {  # wall seconds of one whole run, from outside; tag names its output directory
+    local tag=$1 start
+    shift
+    start=$(date +%s.%N)
+    "$impulse" run "$scene" --quiet --threads 2 --out "$out/$tag" --set /particle_spacing=0.02 \
+      --set /output/interval=1000 --set /time/end="$end" "$@" >/dev/null 2>&1
+    awk -v a="$start" -v b="$(date +%s.%N)" 'BEGIN { printf "%.2f", b - a }'
+  }
+  printf "%-28s %10s %10s\n" "case" "wall_s" "vs_alone"
+  alone=$(timed alone "$@")
+  printf "%-28s %10s %10s\n" "alone" "$alone" "1.00"
+  timed first "$@" >"$out/first.wall" &
+  first=$!
+  timed second "$@" >"$out/second.wall" &
+  second=$!
+  wait "$first" "$second"
+  for which in first second; do
+    wall=$(cat "$out/$which.wall")
+    printf "%-28s %10s %10s\n" "two at once, $which" "$wall" "$(awk -v a="$wall" -v b="$alone" 'BEGIN { printf "%.2f", a / b }')"
+  done
+  sh -c 'while :; do :; done' &
+  busy=$!
+  trap 'kill "$busy" 2>/dev/null; rm -rf "$out"' EXIT
+  wall=$(timed busy "$@")
+  kill "$busy"
+  printf "%-28s %10s %10s\n" "beside a busy loop" "$wall" "$(awk -v a="$wall" -v b="$alone" 'BEGIN { printf "%.2f", a / b }')"
+  exit 0
+fi
 printf "%-8s %-7s %10s %8s %8s %10s %14s %14s\n" "dp_m" "threads" "particles" "steps" "evals" "wall_s" \
   "particle_st/s" "part_force/s"
 if [ "${1:-}" = "--window" ]; then

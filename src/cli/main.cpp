@@ -13,6 +13,7 @@
 #include "impulse/scene/load_scene.hpp"
 #include "impulse/scene/options.hpp"
 #include "impulse/simulation.hpp"
+#include "thread_wait.hpp"
 
 namespace {
 
@@ -77,6 +78,7 @@ void print_pipeline(const impulse::Simulation<2>& sim) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  impulse::cli::bound_thread_wait(argv);
   CLI::App app{"Impulse: weakly compressible SPH for impulsive water waves"};
   app.require_subcommand(1);
 
