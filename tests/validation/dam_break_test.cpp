@@ -97,8 +97,8 @@ void expect_front_follows_martin_moyce(const std::string& time_override) {
 
 TEST(DamBreak, SurgeFrontAgainstMartinMoyce) { expect_front_follows_martin_moyce(""); }
 
-// The kick-drift-kick leapfrog at CFL 0.8, four times the scene's predictor-corrector step: the
-// same bounds.
-TEST(DamBreak, SurgeFrontWithTheKickDriftKickSchemeAtCfl08) {
-  expect_front_follows_martin_moyce(R"({"integrator": "kick_drift_kick", "cfl": 0.8, "end": 0.17})");
+// The predictor-corrector at CFL 0.2, a quarter of the scene's kick-drift-kick step: the same
+// bounds, as the front does not depend on the scheme.
+TEST(DamBreak, SurgeFrontWithThePredictorCorrectorAtCfl02) {
+  expect_front_follows_martin_moyce(R"({"integrator": "predictor_corrector", "cfl": 0.2, "end": 0.17})");
 }

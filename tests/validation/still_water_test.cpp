@@ -55,7 +55,7 @@ void expect_still_water_at_rest(const std::string& time_override) {
 
 TEST(StillWater, StaysAtRestWithHydrostaticPressure) { expect_still_water_at_rest(""); }
 
-// The kick-drift-kick leapfrog at CFL 1.0, five times the scene's step: the same bounds.
+// The kick-drift-kick leapfrog at CFL 1.0, 1.25 times the scene's step: the same bounds.
 TEST(StillWater, StaysAtRestWithTheKickDriftKickSchemeAtCfl1) {
   expect_still_water_at_rest(R"({"integrator": "kick_drift_kick", "cfl": 1.0, "end": 2.0})");
 }
