@@ -53,15 +53,11 @@ struct RatesOutput {
   std::span<double> viscous_signal;  // max_b |h v_ab.r_ab / (r_ab^2 + 0.01h^2)|, m/s (time step)
 };
 
-template <int Dim>
-inline Vec<Dim> viscous_acceleration(const ArtificialViscosity& model, const Pair<Dim>& p, const RatesInput<Dim>&,
-                                     std::size_t, std::size_t) {
-  return model.acceleration(p);
-}
-
-template <int Dim>
-inline Vec<Dim> viscous_acceleration(const LaminarViscosity& model, const Pair<Dim>& p, const RatesInput<Dim>&,
-                                     std::size_t, std::size_t) {
+// The models whose pair term needs only the pair (artificial, Lo & Shao, central laminar).
+template <int Dim, class Model>
+  requires requires(const Model& model, const Pair<Dim>& p) { model.acceleration(p); }
+inline Vec<Dim> viscous_acceleration(const Model& model, const Pair<Dim>& p, const RatesInput<Dim>&, std::size_t,
+                                     std::size_t) {
   return model.acceleration(p);
 }
 
@@ -79,12 +75,6 @@ inline Vec<Dim> viscous_acceleration(const StressViscosity&, const Pair<Dim>& p,
                                      std::size_t a, std::size_t b) {
   const Mat<Dim> stress = in.sps_stress[b] / p.density_b + in.sps_stress[a] / p.density_a;
   return p.mass_b * (stress * p.grad_w);
-}
-
-template <int Dim>
-inline Vec<Dim> viscous_acceleration(const CentralViscosity& model, const Pair<Dim>& p, const RatesInput<Dim>&,
-                                     std::size_t, std::size_t) {
-  return model.acceleration(p);
 }
 
 // The central laminar term with nu0 + the pair's mean eddy viscosity, and the isotropic SPS
