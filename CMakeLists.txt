@@ -18,6 +18,7 @@ option(IMPULSE_NATIVE "Optimise for the build machine's CPU (-march=native); bin
 # Every dependency comes from a Debian 12 package (tools/install-deps.sh).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
+pkg_check_modules(HWY REQUIRED IMPORTED_TARGET libhwy)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(VTK 9 REQUIRED COMPONENTS CommonCore CommonDataModel CommonExecutionModel IOXML)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
@@ -41,6 +42,7 @@ add_library(impulse
   src/step/methods.cpp
   src/step/neighbour_passes.cpp
   src/step/rate_evaluation.cpp
+  src/fluid/vector_rates.cpp
   src/step/particle_passes.cpp
   src/step/body_motion.cpp
   src/integrators/sequences.cpp
@@ -72,9 +74,11 @@ add_library(impulse
   src/scene/scene_readers.cpp
 )
 target_include_directories(impulse PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+# Highway's per-instruction-set compilation includes src/fluid/vector_rates.cpp again by that path.
+target_include_directories(impulse PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(impulse
   PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json
-  PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::IOXML muparser::muparser PkgConfig::BULLET impulse_warnings)
+  PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::IOXML muparser::muparser PkgConfig::BULLET PkgConfig::HWY impulse_warnings)
 
 # The busy-wait bound of libgomp's threads (GOMP_SPINCOUNT) the program and the tests run with
 # unless the user sets OMP_WAIT_POLICY or GOMP_SPINCOUNT (src/cli/thread_wait.hpp).

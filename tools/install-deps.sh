@@ -6,6 +6,6 @@ export DEBIAN_FRONTEND=noninteractive
 $SUDO apt-get update -q
 $SUDO apt-get install -y -q --no-install-recommends \
   build-essential cmake pkg-config \
-  libbullet-dev libeigen3-dev libvtk9-dev libgtest-dev libbenchmark-dev \
+  libbullet-dev libeigen3-dev libhwy-dev libvtk9-dev libgtest-dev libbenchmark-dev \
   nlohmann-json3-dev libcli11-dev libmuparser-dev \
   python3 python3-numpy python3-matplotlib python3-vtk9

@@ -23,6 +23,7 @@ void read_limits(JsonObject& root, Settings<2>& s) {
   if (s.density_band >= 1.0)
     l.fail("density_band", "expected a fraction of rho0 in (0, 1), found " + describe(l.at("density_band")));
   s.neighbour_skin = l.positive("neighbour_skin", 0.25);
+  s.vector_pair_passes = l.choice("pair_passes", {"vector", "scalar"}, "vector") == "vector";
   l.finish();
 }
 

@@ -5,6 +5,7 @@
 
 #include "impulse/fluid/lo_shao_corrected.hpp"
 #include "impulse/fluid/rates.hpp"
+#include "impulse/fluid/vector_rates.hpp"
 #include "impulse/fluid/velocity_gradient.hpp"
 #include "impulse/step/passes.hpp"
 #include "impulse/step/variant_name.hpp"
@@ -107,9 +108,30 @@ fluid::RatesOutput<Dim> rates_output(State<Dim>& s) {
 }
 
 template <int Dim>
+bool vector_pair_pass(const Methods<Dim>& m) {
+  return m.settings.vector_pair_passes && fluid::vector::covers(m.viscosity, m.correction);
+}
+bool vector_continuity(bool asked) { return asked && fluid::vector::lanes() > 0; }
+
+// How a pair pass runs, for `impulse check`.
+std::string lanes_description(bool vector) {
+  return vector ? "SIMD " + fluid::vector::instruction_set() + ", " + std::to_string(fluid::vector::lanes()) +
+                      " pairs a time"
+                : "scalar";
+}
+
+template <int Dim>
 void pair_pass(State<Dim>& s, const Methods<Dim>& m, std::span<const Vec<Dim>> viscous_velocity) {
   const fluid::RatesOutput<Dim> out = rates_output(s);
   const fluid::RatesInput<Dim> in = rates_input(s, viscous_velocity);
+  ++s.rate_evaluations;
+  if (vector_pair_pass(m)) {
+    fluid::vector::continuity_and_momentum(
+        fluid::vector::PairPassArguments<Dim>{m.kernel, m.viscosity, m.correction, m.space, m.diffusion, s.neighbours,
+                                              in},
+        m.settings.gravity, out);
+    return;
+  }
   std::visit(
       [&](const auto& kernel, const auto& viscosity, const auto& correction, const auto& space, const auto& diffusion) {
         using Viscosity = std::decay_t<decltype(viscosity)>;
@@ -119,7 +141,6 @@ void pair_pass(State<Dim>& s, const Methods<Dim>& m, std::span<const Vec<Dim>> v
                                                           m.settings.gravity, out, diffusion);
       },
       m.kernel, m.viscosity, m.correction, m.space, m.diffusion);
-  ++s.rate_evaluations;
 }
 
 template <int Dim>
@@ -177,7 +198,8 @@ std::vector<Stage> rate_evaluation(State<Dim>& s, const Methods<Dim>& m, const b
     out.push_back({"eddy viscosity", kernel + ", velocity gradient uncorrected, " + variant_name(m.viscosity),
                    [&s, &m, wall_velocity] { eddy_viscosity(s, m, wall_velocity()); }});
   const std::string pair = kernel + ", " + variant_name(m.viscosity) + ", " + variant_name(m.correction) + ", " +
-                           variant_name(m.space) + ", " + variant_name(m.diffusion);
+                           variant_name(m.space) + ", " + variant_name(m.diffusion) + ", " +
+                           lanes_description(!passes.fused_lo_shao && vector_pair_pass(m));
   if (passes.fused_lo_shao)
     out.push_back({"density rate + forces (with Bonet-Lok)", pair,
                    [&s, &m, wall_velocity] { fused_lo_shao_pass(s, m, wall_velocity()); }});
@@ -201,6 +223,12 @@ void continuity_sweep(State<Dim>& s, const Methods<Dim>& m) {
   p.density_rate.resize(p.size());
   const fluid::RatesInput<Dim> in{p.position,    p.velocity, p.density, p.pressure,
                                   p.sound_speed, p.mass,     p.kind,    p.velocity};
+  if (vector_continuity(m.settings.vector_pair_passes)) {
+    fluid::vector::continuity(fluid::vector::PairPassArguments<Dim>{m.kernel, m.viscosity, m.correction, m.space,
+                                                                    m.diffusion, s.neighbours, in},
+                              p.density_rate);
+    return;
+  }
   std::visit(
       [&](const auto& kernel, const auto& space, const auto& diffusion) {
         fluid::continuity<Dim>(kernel, space, s.neighbours, in, p.density_rate, diffusion);
@@ -210,7 +238,8 @@ void continuity_sweep(State<Dim>& s, const Methods<Dim>& m) {
 
 template <int Dim>
 std::string continuity_variant(const Methods<Dim>& m) {
-  return variant_name(m.kernel) + ", " + variant_name(m.diffusion);
+  return variant_name(m.kernel) + ", " + variant_name(m.diffusion) + ", " +
+         lanes_description(vector_continuity(m.settings.vector_pair_passes));
 }
 
 template <int Dim>

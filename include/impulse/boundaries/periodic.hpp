@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdint>
 #include <span>
+#include <variant>
 
 #include "impulse/particles.hpp"
 
@@ -40,6 +41,9 @@ struct PeriodicSpace {
 };
 
 // Pass: brings fluid particles that crossed a periodic side back into the domain.
+template <int Dim>
+using AnySpace = std::variant<OpenSpace<Dim>, PeriodicSpace<Dim>>;
+
 template <int Dim>
 void wrap_positions(const PeriodicSpace<Dim>& space, std::span<const Kind> kind, std::span<Vec<Dim>> position) {
   const auto n = static_cast<std::int64_t>(position.size());

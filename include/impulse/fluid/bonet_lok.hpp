@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstdint>
 #include <span>
+#include <variant>
 
 #include "impulse/kernels.hpp"
 #include "impulse/neighbours/pairs.hpp"
@@ -49,6 +50,7 @@ struct CorrectAll {
   static constexpr const char* name = "Bonet-Lok in every gradient";
   static constexpr bool viscous = true, pressure = true;
 };
+using AnyCorrection = std::variant<NoCorrection, CorrectViscous, CorrectAll>;
 
 // L_a from M_a, or the identity where M_a is ill-conditioned (returns false then): where
 // sigma_min / sigma_max < min_reciprocal_condition, or M_a is singular or not finite.

@@ -16,8 +16,8 @@ namespace impulse {
 
 template <int Dim>
 struct Methods {
-  using Correction = std::variant<fluid::NoCorrection, fluid::CorrectViscous, fluid::CorrectAll>;
-  using Space = std::variant<boundaries::OpenSpace<Dim>, boundaries::PeriodicSpace<Dim>>;
+  using Correction = fluid::AnyCorrection;
+  using Space = boundaries::AnySpace<Dim>;
 
   const Settings<Dim>& settings;
   fluid::TaitEquationOfState eos;

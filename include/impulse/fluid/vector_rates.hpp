@@ -1,0 +1,52 @@
+#pragma once
+// The pair passes of rates.hpp vectorised across neighbour pairs: one SIMD lane per pair, as many
+// lanes as the CPU's widest instruction set offers (Highway's run-time dispatch picks AVX-512,
+// AVX2 or SSE4 once, at the first call). The scalar passes of rates.hpp stay the reference: the
+// vector passes compute the same terms (the unit test compares them to round-off) and cover the
+// scenes' common options; `covers` says which, and the step runs the scalar pass otherwise.
+//
+// Per particle a the pass runs twice over its neighbour list: the first sweep gathers the
+// neighbours' positions, measures r_ab and keeps, packed, the pairs inside the support (a Verlet
+// list with a skin of 0.8 h lists about twice as many); the second computes the pair terms on
+// full vectors of kept pairs. Sums over b are kept per lane and added at the end, so the bits
+// depend on the lane count (the instruction set), not on the thread count.
+#include <string>
+
+#include "impulse/boundaries/periodic.hpp"
+#include "impulse/fluid/bonet_lok.hpp"
+#include "impulse/fluid/density_diffusion.hpp"
+#include "impulse/fluid/rates.hpp"
+#include "impulse/fluid/viscosity.hpp"
+#include "impulse/kernels.hpp"
+
+namespace impulse::fluid::vector {
+
+// What a pair pass reads and writes, with the scene's options as their variants.
+template <int Dim>
+struct PairPassArguments {
+  const AnyKernel<Dim>& kernel;
+  const AnyViscosity& viscosity;
+  const AnyCorrection& correction;
+  const boundaries::AnySpace<Dim>& space;
+  const AnyDensityDiffusion& diffusion;
+  const NeighbourList<Dim>& neighbours;
+  const RatesInput<Dim>& in;
+};
+
+// The instruction set the vector passes use on this CPU ("AVX2", ...) and its lanes of doubles;
+// lanes() is 0 where none is available, and the scalar passes run.
+std::string instruction_set();
+int lanes();
+
+// Whether a vector pass exists for these options: uncorrected artificial, Lo & Shao or central
+// laminar viscosity, with any kernel, space and density diffusion (and the CPU has lanes).
+bool covers(const AnyViscosity& viscosity, const AnyCorrection& correction);
+
+// continuity_and_momentum of rates.hpp; call only where covers() is true.
+void continuity_and_momentum(const PairPassArguments<2>& args, const Vec<2>& gravity, const RatesOutput<2>& out);
+void continuity_and_momentum(const PairPassArguments<3>& args, const Vec<3>& gravity, const RatesOutput<3>& out);
+// continuity of rates.hpp (args.viscosity and args.correction unused); call only where lanes() > 0.
+void continuity(const PairPassArguments<2>& args, std::span<double> density_rate);
+void continuity(const PairPassArguments<3>& args, std::span<double> density_rate);
+
+}  // namespace impulse::fluid::vector
