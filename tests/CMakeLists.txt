@@ -19,6 +19,7 @@ target_link_libraries(vtk_output_test PRIVATE VTK::CommonCore VTK::CommonDataMod
 impulse_test(run_failures_test unit unit/run_failures_test.cpp)
 impulse_test(scene_fuzz_test unit unit/scene_fuzz_test.cpp)
 impulse_test(viscous_operators_test unit unit/viscous_operators_test.cpp)
+impulse_test(vector_rates_test unit unit/vector_rates_test.cpp)
 impulse_test(momentum_test unit invariants/momentum_test.cpp)
 impulse_test(momentum_3d_test unit invariants/momentum_3d_test.cpp)
 impulse_test(threads_test unit invariants/threads_test.cpp)

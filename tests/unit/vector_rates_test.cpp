@@ -1,0 +1,188 @@
+// The vector pair passes (fluid/vector_rates.hpp) against the scalar reference of rates.hpp, on
+// jittered particles with random velocities, densities and pressures, fluid beside wall and body
+// particles, a neighbour list whose skin lists pairs outside the support: every kernel, every
+// viscosity model and density diffusion the vector passes cover, open and periodic space, 2D and
+// 3D, on every instruction set this CPU runs. The two sum the same terms in another order, so
+// they agree to round-off: relative 1e-12 of the field's largest value.
+#include <gtest/gtest.h>
+#include <hwy/targets.h>
+
+#include <cmath>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "impulse/fluid/eos_tait.hpp"
+#include "impulse/fluid/rates.hpp"
+#include "impulse/fluid/vector_rates.hpp"
+
+using namespace impulse;
+
+namespace {
+
+constexpr double tolerance = 1e-12;
+
+// A block of side^Dim lattice points at spacing dp jittered by 0.2 dp: the bottom layers wall,
+// one corner body, the rest fluid with random state.
+template <int Dim>
+struct Block {
+  ParticleSet<Dim> particles;
+  NeighbourList<Dim> neighbours;
+  boundaries::AnySpace<Dim> space;
+  double h;
+
+  Block(KernelType kernel_type, bool periodic, int side, std::uint32_t seed) {
+    const double dp = 0.01;
+    h = 1.3 * dp;
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> unit(-1.0, 1.0);
+    const int count = Dim == 2 ? side * side : side * side * side;
+    for (int i = 0; i < count; ++i) {
+      int rest = i;
+      Vec<Dim> x;
+      for (int d = 0; d < Dim; ++d) {
+        x[d] = ((rest % side) + 0.5 + 0.2 * unit(rng)) * dp;
+        rest /= side;
+      }
+      Vec<Dim> v;
+      for (int d = 0; d < Dim; ++d) v[d] = unit(rng);
+      const int layer = static_cast<int>(x[Dim - 1] / dp);
+      const Kind kind = layer < 2 ? Kind::wall : (x[0] < 3 * dp && layer < 5) ? Kind::body : Kind::fluid;
+      const double density = 1000.0 * (1.0 + 0.01 * unit(rng));
+      particles.add(x, kind == Kind::wall ? Vec<Dim>::Zero() : v, density, density * std::pow(dp, Dim), kind);
+    }
+    fluid::apply_equation_of_state(fluid::TaitEquationOfState{1000.0, 20.0, 7.0}, particles.density,
+                                   particles.pressure, particles.sound_speed);
+    const Vec<Dim> lower = Vec<Dim>::Zero(), upper = Vec<Dim>::Constant(side * dp);
+    const double support = std::visit([](const auto& k) { return k.support_radius(); }, make_kernel<Dim>(kernel_type, h));
+    const double skin = 0.8 * h;  // many listed pairs outside the support
+    if (periodic) {
+      boundaries::PeriodicSpace<Dim> p;
+      p.lower = lower;
+      p.length = upper - lower;
+      p.axis[0] = true;
+      space = p;
+      neighbours = NeighbourList<Dim>(p, lower, upper, support, skin);
+    } else {
+      space = boundaries::OpenSpace<Dim>{};
+      neighbours = NeighbourList<Dim>(lower, upper, support, skin);
+    }
+    particles.permute(neighbours.cell_order(particles.position));
+    neighbours.build(particles.position);
+  }
+};
+
+struct Fields {
+  std::vector<double> density_rate, signal;
+  std::vector<double> acceleration;  // components in a row
+};
+
+template <int Dim>
+double relative_difference(const std::vector<double>& vector, const std::vector<double>& scalar) {
+  double largest = 0.0, difference = 0.0;
+  for (std::size_t i = 0; i < scalar.size(); ++i) {
+    largest = std::max(largest, std::abs(scalar[i]));
+    difference = std::max(difference, std::abs(vector[i] - scalar[i]));
+  }
+  return largest > 0.0 ? difference / largest : difference;
+}
+
+template <int Dim>
+std::vector<double> components(const std::vector<Vec<Dim>>& v) {
+  std::vector<double> out;
+  for (const auto& x : v)
+    for (int d = 0; d < Dim; ++d) out.push_back(x[d]);
+  return out;
+}
+
+std::vector<fluid::AnyViscosity> models(double h) {
+  return {fluid::ArtificialViscosity{0.1, h}, fluid::LaminarViscosity{1e-3}, fluid::CentralViscosity{1e-3}};
+}
+
+std::vector<fluid::AnyDensityDiffusion> diffusions(double h) {
+  const fluid::MolteniColagrossiDiffusion plain{0.1 * h * 20.0};
+  return {fluid::NoDensityDiffusion{}, plain,
+          fluid::FourtakasDiffusion{plain, 1000.0, 7.0 / (20.0 * 20.0), 1.0 / 7.0, {0.0, -9.81, 0.0}}};
+}
+
+// Every instruction set with lanes that this CPU runs and the build holds.
+std::vector<std::int64_t> instruction_sets() {
+  std::vector<std::int64_t> out;
+  for (std::int64_t target : {HWY_AVX3, HWY_AVX2, HWY_SSE4})
+    if (hwy::SupportedTargets() & target) out.push_back(target);
+  return out;
+}
+
+template <int Dim>
+void compare_all(int side) {
+  const auto sets = instruction_sets();
+  if (sets.empty()) GTEST_SKIP() << "no SIMD instruction set on this CPU: the scalar passes run";
+  double worst = 0.0;
+  int cases = 0;
+  for (std::int64_t target : sets) {
+    hwy::SetSupportedTargetsForTest(target);
+    ASSERT_EQ(fluid::vector::instruction_set(), hwy::TargetName(target));
+    for (KernelType kernel_type : {KernelType::quadratic, KernelType::cubic_spline, KernelType::wendland_c2})
+      for (bool periodic : {false, true}) {
+        Block<Dim> block(kernel_type, periodic, side, 7u + static_cast<std::uint32_t>(kernel_type));
+        const auto& p = block.particles;
+        const AnyKernel<Dim> kernel = make_kernel<Dim>(kernel_type, block.h);
+        const fluid::AnyCorrection correction = fluid::NoCorrection{};
+        const fluid::RatesInput<Dim> in{p.position,    p.velocity, p.density, p.pressure,
+                                        p.sound_speed, p.mass,     p.kind,    p.velocity};
+        const Vec<Dim> gravity = -9.81 * Vec<Dim>::Unit(Dim - 1);
+        for (const auto& viscosity : models(block.h))
+          for (const auto& diffusion : diffusions(block.h)) {
+            ASSERT_TRUE(fluid::vector::covers(viscosity, correction));
+            const std::size_t n = p.size();
+            std::vector<double> rate_s(n), rate_v(n), signal_s(n), signal_v(n), continuity_s(n), continuity_v(n);
+            std::vector<Vec<Dim>> acceleration_s(n), acceleration_v(n);
+            std::visit(
+                [&](const auto& k, const auto& model, const auto& space, const auto& diff) {
+                  fluid::continuity_and_momentum<Dim, fluid::NoCorrection>(
+                      k, model, space, block.neighbours, in, gravity,
+                      fluid::RatesOutput<Dim>{rate_s, acceleration_s, signal_s}, diff);
+                  fluid::continuity<Dim>(k, space, block.neighbours, in, continuity_s, diff);
+                },
+                kernel, viscosity, block.space, diffusion);
+            const fluid::vector::PairPassArguments<Dim> args{kernel,       viscosity,        correction, block.space,
+                                                             diffusion, block.neighbours, in};
+            fluid::vector::continuity_and_momentum(args, gravity,
+                                                   fluid::RatesOutput<Dim>{rate_v, acceleration_v, signal_v});
+            fluid::vector::continuity(args, continuity_v);
+            const std::string what = std::string(hwy::TargetName(target)) + ", kernel " +
+                                     std::to_string(static_cast<int>(kernel_type)) + (periodic ? ", periodic" : "") +
+                                     ", viscosity " + std::to_string(viscosity.index()) + ", diffusion " +
+                                     std::to_string(diffusion.index());
+            for (const double e :
+                 {relative_difference<Dim>(rate_v, rate_s), relative_difference<Dim>(signal_v, signal_s),
+                  relative_difference<Dim>(continuity_v, continuity_s),
+                  relative_difference<Dim>(components<Dim>(acceleration_v), components<Dim>(acceleration_s))}) {
+              EXPECT_LE(e, tolerance) << what;
+              worst = std::max(worst, e);
+            }
+            ++cases;
+          }
+      }
+  }
+  hwy::SetSupportedTargetsForTest(0);
+  std::printf("%dD: %d cases on %zu instruction set(s), largest relative difference %.2e\n", Dim, cases, sets.size(),
+              worst);
+}
+
+TEST(VectorRates, AgreeWithTheScalarPasses2D) { compare_all<2>(24); }
+
+TEST(VectorRates, AgreeWithTheScalarPasses3D) { compare_all<3>(12); }
+
+// The signal and the rates are not all zero: the comparison above compares something.
+TEST(VectorRates, TheBlockHasPairsInsideAndOutsideTheSupport) {
+  Block<2> block(KernelType::wendland_c2, false, 24, 7u);
+  const auto& p = block.particles;
+  std::size_t inside = 0;
+  for (std::size_t a = 0; a < p.size(); ++a)
+    for (std::uint32_t b : block.neighbours.of(a)) inside += (p.position[a] - p.position[b]).norm() < 2.0 * block.h;
+  EXPECT_GT(inside, 0u);
+  EXPECT_LT(inside, block.neighbours.entries());
+}
+
+}  // namespace
