@@ -76,6 +76,60 @@ hn::Vec<DI> component_offset(hn::Vec<DI> index) {
   return Dim == 2 ? index + index : index + index + index;
 }
 
+// The components of the Vec<Dim> entries b (one per lane) of `base`, a vector per component. In
+// 2D on 128- and 256-bit vectors: one 128-bit load per entry and two interleaves, which beats
+// two gathers (AVX2's gathers are slow on some CPUs, SSE4 has none); a gather otherwise.
+template <int Dim, class Index>
+void load_vectors(D d, const double* base, const Index* b, hn::Vec<DI> offset, std::array<V, Dim>& out) {
+  if constexpr (Dim == 2 && (max_lanes == 2 || max_lanes == 4)) {
+    const hn::Full128<double> d2;
+    if constexpr (max_lanes == 4) {
+      const V low = hn::Combine(d, hn::LoadU(d2, base + 2 * b[2]), hn::LoadU(d2, base + 2 * b[0]));
+      const V high = hn::Combine(d, hn::LoadU(d2, base + 2 * b[3]), hn::LoadU(d2, base + 2 * b[1]));
+      out[0] = hn::InterleaveLower(d, low, high);  // [x0 x1 | x2 x3]
+      out[1] = hn::InterleaveUpper(d, low, high);  // [y0 y1 | y2 y3]
+    } else {
+      const V first = hn::LoadU(d2, base + 2 * b[0]), second = hn::LoadU(d2, base + 2 * b[1]);
+      out[0] = hn::InterleaveLower(d, first, second);
+      out[1] = hn::InterleaveUpper(d, first, second);
+    }
+  } else {
+    for (int k = 0; k < Dim; ++k) out[k] = hn::GatherIndex(d, base + k, offset);
+  }
+}
+
+// Per particle, the scalars the pair terms read of a neighbour, side by side: one load each.
+struct Scalars {
+  double density, pressure, mass, sound_speed;
+};
+struct NeighbourScalars {
+  V density, pressure, mass, sound_speed;
+};
+
+// The Scalars of entries b, a vector per field: on 128- and 256-bit vectors by loads and a
+// transpose, else by gathers.
+template <class Index>
+NeighbourScalars load_scalars(D d, const Scalars* scalars, const Index* b, hn::Vec<DI> b_lanes) {
+  const auto* base = reinterpret_cast<const double*>(scalars);
+  if constexpr (max_lanes == 4) {
+    const V s0 = hn::LoadU(d, base + 4 * b[0]), s1 = hn::LoadU(d, base + 4 * b[1]);
+    const V s2 = hn::LoadU(d, base + 4 * b[2]), s3 = hn::LoadU(d, base + 4 * b[3]);
+    const V low01 = hn::InterleaveLower(d, s0, s1), high01 = hn::InterleaveUpper(d, s0, s1);  // [rho rho | m m], [p p | c c]
+    const V low23 = hn::InterleaveLower(d, s2, s3), high23 = hn::InterleaveUpper(d, s2, s3);
+    return {hn::ConcatLowerLower(d, low23, low01), hn::ConcatLowerLower(d, high23, high01),
+            hn::ConcatUpperUpper(d, low23, low01), hn::ConcatUpperUpper(d, high23, high01)};
+  } else if constexpr (max_lanes == 2) {
+    const V first_low = hn::LoadU(d, base + 4 * b[0]), first_high = hn::LoadU(d, base + 4 * b[0] + 2);
+    const V second_low = hn::LoadU(d, base + 4 * b[1]), second_high = hn::LoadU(d, base + 4 * b[1] + 2);
+    return {hn::InterleaveLower(d, first_low, second_low), hn::InterleaveUpper(d, first_low, second_low),
+            hn::InterleaveLower(d, first_high, second_high), hn::InterleaveUpper(d, first_high, second_high)};
+  } else {
+    const hn::Vec<DI> offset = hn::ShiftLeft<2>(b_lanes);
+    return {hn::GatherIndex(d, base, offset), hn::GatherIndex(d, base + 1, offset),
+            hn::GatherIndex(d, base + 2, offset), hn::GatherIndex(d, base + 3, offset)};
+  }
+}
+
 // r_a - r_b as the space measures it (boundaries/periodic.hpp).
 template <int Dim>
 void displace(D, const boundaries::OpenSpace<Dim>&, std::array<V, Dim>&) {}
@@ -117,8 +171,7 @@ struct ViscousPairs {
   const std::array<V, Dim>& r;
   const std::array<V, Dim>& v;  // v_a - v_b with the viscous velocity of b
   const std::array<V, Dim>& grad;
-  V r_dot_grad, inverse_r2_eta2, rho_a, rho_b, mass_b;
-  hn::Vec<DI> index;
+  V r_dot_grad, inverse_r2_eta2, rho_a, rho_b, mass_b, sound_speed_b;
 };
 
 template <class Viscosity>
@@ -130,24 +183,24 @@ constexpr bool vectorised =
 // central_viscosity.hpp, added to `acceleration`.
 template <int Dim>
 void add_viscous(D d, const ArtificialViscosity& model, const ViscousPairs<Dim>& p, double sound_speed_a,
-                 const double* sound_speed, std::array<V, Dim>& acceleration) {
+                 std::array<V, Dim>& acceleration) {
   const V v_dot_r = dot<Dim>(p.v, p.r);
   const V mu = hn::Set(d, model.smoothing_length) * v_dot_r * p.inverse_r2_eta2;
-  const V c_mean = hn::Set(d, 0.5) * (hn::Set(d, sound_speed_a) + hn::GatherIndex(d, sound_speed, p.index));
+  const V c_mean = hn::Set(d, 0.5) * (hn::Set(d, sound_speed_a) + p.sound_speed_b);
   const V rho_mean = hn::Set(d, 0.5) * (p.rho_a + p.rho_b);
   const V Pi = hn::Set(d, -model.alpha) * c_mean * mu / rho_mean;
   const V factor = hn::IfThenElseZero(v_dot_r < hn::Zero(d), hn::Neg(p.mass_b) * Pi);
   for (int k = 0; k < Dim; ++k) acceleration[k] = hn::MulAdd(factor, p.grad[k], acceleration[k]);
 }
 template <int Dim>
-void add_viscous(D d, const LaminarViscosity& model, const ViscousPairs<Dim>& p, double, const double*,
+void add_viscous(D d, const LaminarViscosity& model, const ViscousPairs<Dim>& p, double,
                  std::array<V, Dim>& acceleration) {
   const V factor = hn::Set(d, 4.0 * model.kinematic_viscosity) * p.r_dot_grad * p.inverse_r2_eta2 / (p.rho_a + p.rho_b);
   const V scaled = p.mass_b * factor;
   for (int k = 0; k < Dim; ++k) acceleration[k] = hn::MulAdd(scaled, p.v[k], acceleration[k]);
 }
 template <int Dim>
-void add_viscous(D d, const CentralViscosity& model, const ViscousPairs<Dim>& p, double, const double*,
+void add_viscous(D d, const CentralViscosity& model, const ViscousPairs<Dim>& p, double,
                  std::array<V, Dim>& acceleration) {
   constexpr double xi = 2.0 * (Dim + 2);
   const V factor = hn::Set(d, 2.0 * xi * model.kinematic_viscosity) * dot<Dim>(p.v, p.r) * p.inverse_r2_eta2 /
@@ -230,7 +283,8 @@ void keep_pairs_inside(D d, const Space& space, const NeighbourList<Dim>& neighb
     const hn::Vec<DI> b = hn::PromoteTo(di, hn::LoadU(d32, indices));
     const hn::Vec<DI> offset = component_offset<Dim>(b);
     std::array<V, Dim> r;
-    for (int k = 0; k < Dim; ++k) r[k] = x_a[k] - hn::GatherIndex(d, x + k, offset);
+    load_vectors<Dim>(d, x, indices, offset, r);
+    for (int k = 0; k < Dim; ++k) r[k] = x_a[k] - r[k];
     displace<Dim>(d, space, r);
     const V r2 = dot<Dim>(r, r);
     const M keep = hn::And(r2 < hn::Set(d, support2), hn::FirstN(d, here));
@@ -280,8 +334,16 @@ void pair_pass(const Kernel& kernel, const Viscosity& viscosity, const Space& sp
   const double* v = in.velocity.data()->data();
   const double* viscous_v = in.viscous_velocity.data()->data();
   const bool viscous_is_velocity = viscous_v == v;
+  // The calling thread's buffer, kept between passes (no allocation per pass); the threads of
+  // the region below see it through the span, not through their own thread_local copies.
+  thread_local std::vector<Scalars> buffer;
+  buffer.resize(in.position.size());
+  const std::span<Scalars> scalars(buffer);
 #pragma omp parallel
   {
+#pragma omp for schedule(static)
+    for (std::int64_t i = 0; i < n; ++i)
+      scalars[i] = {in.density[i], in.pressure[i], in.mass[i], in.sound_speed[i]};
     KeptPairs<Dim> kept;
 #pragma omp for schedule(static)
     for (std::int64_t signed_a = 0; signed_a < n; ++signed_a) {
@@ -307,15 +369,17 @@ void pair_pass(const Kernel& kernel, const Viscosity& viscosity, const Space& sp
         const hn::Vec<DI> b = hn::LoadU(di, kept.index.data() + first);
         const hn::Vec<DI> offset = component_offset<Dim>(b);
         const V factor = gradient_factor(d, kernel, hn::Sqrt(r2));
+        load_vectors<Dim>(d, v, kept.index.data() + first, offset, v_ab);
         for (int k = 0; k < Dim; ++k) {
           grad[k] = factor * r[k];
-          v_ab[k] = v_a[k] - hn::GatherIndex(d, v + k, offset);
+          v_ab[k] = v_a[k] - v_ab[k];
         }
-        const V mass_b = hn::GatherIndex(d, in.mass.data(), b);
+        const NeighbourScalars scalars_b = load_scalars(d, scalars.data(), kept.index.data() + first, b);
+        const V mass_b = scalars_b.mass;
         rate = hn::MulAdd(mass_b, dot<Dim>(v_ab, grad), rate);  // eq. (6)
         const bool forces = Momentum && !wall_a;
         if (!forces && !diffuse) continue;
-        const V rho_b = hn::GatherIndex(d, in.density.data(), b);
+        const V rho_b = scalars_b.density;
         const V inverse_rho_b = hn::Set(d, 1.0) / rho_b;
         const V inverse_r2_eta2 = hn::Set(d, 1.0) / (r2 + hn::Set(d, eta2));
         const V r_dot_grad = dot<Dim>(r, grad);
@@ -328,15 +392,18 @@ void pair_pass(const Kernel& kernel, const Viscosity& viscosity, const Space& sp
           }
         if constexpr (Momentum) {
           if (!forces) continue;
-          const V p_over_rho2_b = hn::GatherIndex(d, in.pressure.data(), b) * (inverse_rho_b * inverse_rho_b);
+          const V p_over_rho2_b = scalars_b.pressure * (inverse_rho_b * inverse_rho_b);
           const V pressure = hn::Neg(mass_b * (p_over_rho2_a + p_over_rho2_b));  // eq. (5)
           for (int k = 0; k < Dim; ++k) acceleration[k] = hn::MulAdd(pressure, grad[k], acceleration[k]);
           std::array<V, Dim> viscous_v_ab = v_ab;
-          if (!viscous_is_velocity)
-            for (int k = 0; k < Dim; ++k) viscous_v_ab[k] = viscous_v_a[k] - hn::GatherIndex(d, viscous_v + k, offset);
+          if (!viscous_is_velocity) {
+            load_vectors<Dim>(d, viscous_v, kept.index.data() + first, offset, viscous_v_ab);
+            for (int k = 0; k < Dim; ++k) viscous_v_ab[k] = viscous_v_a[k] - viscous_v_ab[k];
+          }
           add_viscous<Dim>(d, viscosity,
-                           ViscousPairs<Dim>{r, viscous_v_ab, grad, r_dot_grad, inverse_r2_eta2, rho_a, rho_b, mass_b, b},
-                           in.sound_speed[a], in.sound_speed.data(), acceleration);
+                           ViscousPairs<Dim>{r, viscous_v_ab, grad, r_dot_grad, inverse_r2_eta2, rho_a, rho_b, mass_b,
+                                             scalars_b.sound_speed},
+                           in.sound_speed[a], acceleration);
           signal = hn::Max(signal, hn::Abs(hn::Set(d, h) * dot<Dim>(v_ab, r) * inverse_r2_eta2));
         }
       }

@@ -9,11 +9,13 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <type_traits>
 #include <utility>
 
 #include "impulse/fluid/eos_tait.hpp"
 #include "impulse/fluid/lo_shao_corrected.hpp"
 #include "impulse/fluid/rates.hpp"
+#include "impulse/fluid/vector_rates.hpp"
 
 using namespace impulse;
 
@@ -52,16 +54,18 @@ struct Lattice {
   }
 };
 
-// Water nearly at rest with a hydrostatic-like pressure: Wendland C2 at h = 1.4142 dp, dp = 0.01 m.
-struct Block : Lattice<kernels::WendlandC2<2>> {
-  explicit Block(std::int64_t count)
-      : Lattice(count, 0.01, kernels::WendlandC2<2>{1.4142 * 0.01}, eos, false,
-                [](double depth, double, double, auto&& jitter) {
-                  const double vx = jitter(), vy = jitter();
-                  return std::pair{Vec<2>(vx, vy), eos.density_at(1000.0 * 9.81 * depth * 0.01)};
-                }) {}
+// Water nearly at rest with a hydrostatic-like pressure: a kernel at h = 1.4142 dp (Wendland C2
+// unless given), dp = 0.01 m.
+template <class Kernel = kernels::WendlandC2<2>>
+struct WaterBlock : Lattice<Kernel> {
+  explicit WaterBlock(std::int64_t count)
+      : Lattice<Kernel>(count, 0.01, Kernel{1.4142 * 0.01}, eos, false, [](double depth, double, double, auto&& jitter) {
+          const double vx = jitter(), vy = jitter();
+          return std::pair{Vec<2>(vx, vy), eos.density_at(1000.0 * 9.81 * depth * 0.01)};
+        }) {}
   static constexpr fluid::TaitEquationOfState eos{1000.0, 20.0, 7.0};
 };
+using Block = WaterBlock<>;
 
 // The elliptic drop's setting (scenes/elliptic_drop_2d.json at dp = 0.0125 m): cubic spline at
 // h = 1.3 dp, the drop's velocity (-100 x, 100 y) and pressure 5e6 (1 - x^2 - y^2), c0 = 1000 m/s;
@@ -113,6 +117,45 @@ void pair_pass(benchmark::State& state) {
   });
 }
 
+// The same pass on SIMD lanes (fluid/vector_rates.hpp), the instruction set Highway picks.
+void pair_pass_vector(benchmark::State& state) {
+  time_pair_pass(state, [](const Block& block, const auto& in, const auto& out) {
+    const AnyKernel<2> kernel = block.kernel;
+    const fluid::AnyViscosity viscosity = fluid::ArtificialViscosity{0.02, block.kernel.h};
+    fluid::vector::continuity_and_momentum(
+        fluid::vector::PairPassArguments<2>{kernel, viscosity, fluid::NoCorrection{}, boundaries::OpenSpace<2>{},
+                                            fluid::NoDensityDiffusion{}, block.neighbours, in},
+        Vec<2>(0, -9.81), out);
+  });
+  state.SetLabel(fluid::vector::instruction_set());
+}
+
+// Every kernel and viscosity model the vector pass covers, scalar and vector (100k particles).
+enum class Lanes { scalar, vector };
+template <Lanes lanes, class Kernel, class Model>
+void pair_pass_model(benchmark::State& state) {
+  time_pair_pass<WaterBlock<Kernel>>(state, [](const WaterBlock<Kernel>& block, const auto& in, const auto& out) {
+    const double h = block.kernel.h;
+    const Model model = [&] {
+      if constexpr (std::is_same_v<Model, fluid::ArtificialViscosity>)
+        return Model{0.02, h};
+      else
+        return Model{1e-6};
+    }();
+    if constexpr (lanes == Lanes::scalar) {
+      fluid::continuity_and_momentum<2, fluid::NoCorrection>(block.kernel, model, boundaries::OpenSpace<2>{},
+                                                             block.neighbours, in, Vec<2>(0, -9.81), out);
+    } else {
+      const AnyKernel<2> kernel = block.kernel;
+      const fluid::AnyViscosity viscosity = model;
+      fluid::vector::continuity_and_momentum(
+          fluid::vector::PairPassArguments<2>{kernel, viscosity, fluid::NoCorrection{}, boundaries::OpenSpace<2>{},
+                                              fluid::NoDensityDiffusion{}, block.neighbours, in},
+          Vec<2>(0, -9.81), out);
+    }
+  });
+}
+
 // The paper's viscous model with and without its correction: Lo & Shao laminar viscosity, and
 // the same with L_a grad W in the viscous term (L_a summed in the same sweep).
 void pair_pass_laminar(benchmark::State& state) {
@@ -156,6 +199,25 @@ void drop_pair_pass_laminar_corrected(benchmark::State& state) {
 
 BENCHMARK(neighbour_rebuild)->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(pair_pass)->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(pair_pass_vector)->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond)->UseRealTime();
+#define IMPULSE_PAIR_PASS_MODEL(KERNEL, MODEL)                                                                        \
+  BENCHMARK(pair_pass_model<Lanes::scalar, kernels::KERNEL<2>, fluid::MODEL>)                                        \
+      ->Arg(100'000)                                                                                                  \
+      ->Unit(benchmark::kMillisecond)                                                                                 \
+      ->UseRealTime();                                                                                                \
+  BENCHMARK(pair_pass_model<Lanes::vector, kernels::KERNEL<2>, fluid::MODEL>)                                        \
+      ->Arg(100'000)                                                                                                  \
+      ->Unit(benchmark::kMillisecond)                                                                                 \
+      ->UseRealTime()
+IMPULSE_PAIR_PASS_MODEL(WendlandC2, ArtificialViscosity);
+IMPULSE_PAIR_PASS_MODEL(WendlandC2, LaminarViscosity);
+IMPULSE_PAIR_PASS_MODEL(WendlandC2, CentralViscosity);
+IMPULSE_PAIR_PASS_MODEL(CubicSpline, ArtificialViscosity);
+IMPULSE_PAIR_PASS_MODEL(CubicSpline, LaminarViscosity);
+IMPULSE_PAIR_PASS_MODEL(CubicSpline, CentralViscosity);
+IMPULSE_PAIR_PASS_MODEL(Quadratic, ArtificialViscosity);
+IMPULSE_PAIR_PASS_MODEL(Quadratic, LaminarViscosity);
+IMPULSE_PAIR_PASS_MODEL(Quadratic, CentralViscosity);
 BENCHMARK(pair_pass_laminar)->Arg(40'000)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(pair_pass_laminar_corrected)->Arg(40'000)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(drop_pair_pass_laminar)->Arg(25'600)->Unit(benchmark::kMillisecond)->UseRealTime();
