@@ -272,6 +272,12 @@ void keep_pairs_inside(D d, const Space& space, const NeighbourList<Dim>& neighb
   std::size_t count = 0;
   alignas(64) std::array<std::int32_t, max_lanes> padded;
   const PackingTable& packing = PackingTable::instance();
+  // The stores below go through these locals, so the compiler need not reload the vectors' data.
+  std::array<double*, Dim> r_out;
+  for (int k = 0; k < Dim; ++k) r_out[k] = kept.r[k].data();
+  double* const r2_out = kept.r2.data();
+  double* const fluid_out = kept.fluid_b.data();
+  std::int64_t* const index_out = kept.index.data();
   for (std::size_t first = 0; first < list.size(); first += lanes) {
     const std::size_t here = std::min(lanes, list.size() - first);
     const auto* indices = reinterpret_cast<const std::int32_t*>(list.data() + first);
@@ -298,14 +304,14 @@ void keep_pairs_inside(D d, const Space& space, const NeighbourList<Dim>& neighb
             static_cast<unsigned>(in.kind[static_cast<std::size_t>(indices[lane])] == Kind::fluid) << lane);
       if (!fluid_a) bits &= fluid_bits;
     }
-    const auto& permutation = packing[bits];
+    const auto permutation = packing[bits];
     if (need_fluid_b) {
       const V fluid_b = hn::IfThenElseZero(hn::LoadMaskBits(d, &fluid_bits), hn::Set(d, 1.0));
-      hn::StoreU(hn::TableLookupLanes(fluid_b, permutation), d, kept.fluid_b.data() + count);
+      hn::StoreU(hn::TableLookupLanes(fluid_b, permutation), d, fluid_out + count);
     }
-    for (int k = 0; k < Dim; ++k) hn::StoreU(hn::TableLookupLanes(r[k], permutation), d, kept.r[k].data() + count);
-    hn::StoreU(hn::TableLookupLanes(r2, permutation), d, kept.r2.data() + count);
-    hn::StoreU(hn::BitCast(di, hn::TableLookupLanes(hn::BitCast(d, b), permutation)), di, kept.index.data() + count);
+    for (int k = 0; k < Dim; ++k) hn::StoreU(hn::TableLookupLanes(r[k], permutation), d, r_out[k] + count);
+    hn::StoreU(hn::TableLookupLanes(r2, permutation), d, r2_out + count);
+    hn::StoreU(hn::BitCast(di, hn::TableLookupLanes(hn::BitCast(d, b), permutation)), di, index_out + count);
     count += static_cast<std::size_t>(__builtin_popcount(bits));
   }
   for (std::size_t lane = 0; lane < lanes; ++lane) {
@@ -362,19 +368,24 @@ void pair_pass(const Kernel& kernel, const Viscosity& viscosity, const Space& sp
       const V rho_a = hn::Set(d, rho_a_scalar);
       const V p_over_rho2_a = hn::Set(d, in.pressure[a] / (rho_a_scalar * rho_a_scalar));
       V rate = hn::Zero(d), signal = hn::Zero(d);
+      std::array<const double*, Dim> kept_r;
+      for (int k = 0; k < Dim; ++k) kept_r[k] = kept.r[k].data();
+      const double* const kept_r2 = kept.r2.data();
+      const double* const kept_fluid_b = kept.fluid_b.data();
+      const std::int64_t* const kept_index = kept.index.data();
       for (std::size_t first = 0; first < kept.count; first += lanes) {
         std::array<V, Dim> r, grad, v_ab;
-        for (int k = 0; k < Dim; ++k) r[k] = hn::LoadU(d, kept.r[k].data() + first);
-        const V r2 = hn::LoadU(d, kept.r2.data() + first);
-        const hn::Vec<DI> b = hn::LoadU(di, kept.index.data() + first);
+        for (int k = 0; k < Dim; ++k) r[k] = hn::LoadU(d, kept_r[k] + first);
+        const V r2 = hn::LoadU(d, kept_r2 + first);
+        const hn::Vec<DI> b = hn::LoadU(di, kept_index + first);
         const hn::Vec<DI> offset = component_offset<Dim>(b);
         const V factor = gradient_factor(d, kernel, hn::Sqrt(r2));
-        load_vectors<Dim>(d, v, kept.index.data() + first, offset, v_ab);
+        load_vectors<Dim>(d, v, kept_index + first, offset, v_ab);
         for (int k = 0; k < Dim; ++k) {
           grad[k] = factor * r[k];
           v_ab[k] = v_a[k] - v_ab[k];
         }
-        const NeighbourScalars scalars_b = load_scalars(d, scalars.data(), kept.index.data() + first, b);
+        const NeighbourScalars scalars_b = load_scalars(d, scalars.data(), kept_index + first, b);
         const V mass_b = scalars_b.mass;
         rate = hn::MulAdd(mass_b, dot<Dim>(v_ab, grad), rate);  // eq. (6)
         const bool forces = Momentum && !wall_a;
@@ -385,7 +396,7 @@ void pair_pass(const Kernel& kernel, const Viscosity& viscosity, const Space& sp
         const V r_dot_grad = dot<Dim>(r, grad);
         if constexpr (Diffusion::enabled)
           if (diffuse) {
-            const V fluid_b = hn::LoadU(d, kept.fluid_b.data() + first);
+            const V fluid_b = hn::LoadU(d, kept_fluid_b + first);
             const V term =
                 diffusion_rate<Dim>(d, diffusion, r, r_dot_grad, inverse_r2_eta2, rho_a, rho_b, mass_b * inverse_rho_b);
             rate = rate + hn::IfThenElseZero(fluid_b > hn::Zero(d), term);
@@ -397,7 +408,7 @@ void pair_pass(const Kernel& kernel, const Viscosity& viscosity, const Space& sp
           for (int k = 0; k < Dim; ++k) acceleration[k] = hn::MulAdd(pressure, grad[k], acceleration[k]);
           std::array<V, Dim> viscous_v_ab = v_ab;
           if (!viscous_is_velocity) {
-            load_vectors<Dim>(d, viscous_v, kept.index.data() + first, offset, viscous_v_ab);
+            load_vectors<Dim>(d, viscous_v, kept_index + first, offset, viscous_v_ab);
             for (int k = 0; k < Dim; ++k) viscous_v_ab[k] = viscous_v_a[k] - viscous_v_ab[k];
           }
           add_viscous<Dim>(d, viscosity,
