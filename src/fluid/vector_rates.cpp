@@ -98,26 +98,25 @@ void load_vectors(D d, const double* base, const Index* b, hn::Vec<DI> offset, s
   }
 }
 
-// Per particle, the scalars the pair terms read of a neighbour, side by side: one load each.
-struct Scalars {
-  double density, pressure, mass, sound_speed;
-};
-struct NeighbourScalars {
-  V density, pressure, mass, sound_speed;
-};
+// Per particle, what the pair terms read of a neighbour, in records of four doubles side by side,
+// so that a neighbour's record is one load: its place (position; in 2D a zero; 1 where the
+// particle is fluid, else 0) and its scalars.
+using Record = std::array<double, 4>;
+enum Place : std::size_t { fluid_flag = 3 };
+enum Scalar : std::size_t { density = 0, pressure = 1, mass = 2, sound_speed = 3 };
 
-// The Scalars of entries b, a vector per field: on 128- and 256-bit vectors by loads and a
-// transpose, else by gathers.
+// Field k of the records b (one per lane), a vector per field: on 256- and 128-bit vectors by
+// loads and a transpose, else by gathers.
 template <class Index>
-NeighbourScalars load_scalars(D d, const Scalars* scalars, const Index* b, hn::Vec<DI> b_lanes) {
-  const auto* base = reinterpret_cast<const double*>(scalars);
+std::array<V, 4> load_records(D d, const Record* records, const Index* b, hn::Vec<DI> b_lanes) {
+  const auto* base = reinterpret_cast<const double*>(records);
   if constexpr (max_lanes == 4) {
     const V s0 = hn::LoadU(d, base + 4 * b[0]), s1 = hn::LoadU(d, base + 4 * b[1]);
     const V s2 = hn::LoadU(d, base + 4 * b[2]), s3 = hn::LoadU(d, base + 4 * b[3]);
-    const V low01 = hn::InterleaveLower(d, s0, s1), high01 = hn::InterleaveUpper(d, s0, s1);  // [rho rho | m m], [p p | c c]
-    const V low23 = hn::InterleaveLower(d, s2, s3), high23 = hn::InterleaveUpper(d, s2, s3);
-    return {hn::ConcatLowerLower(d, low23, low01), hn::ConcatLowerLower(d, high23, high01),
-            hn::ConcatUpperUpper(d, low23, low01), hn::ConcatUpperUpper(d, high23, high01)};
+    const V even01 = hn::InterleaveLower(d, s0, s1), odd01 = hn::InterleaveUpper(d, s0, s1);  // [f0 f0 | f2 f2], [f1 f1 | f3 f3]
+    const V even23 = hn::InterleaveLower(d, s2, s3), odd23 = hn::InterleaveUpper(d, s2, s3);
+    return {hn::ConcatLowerLower(d, even23, even01), hn::ConcatLowerLower(d, odd23, odd01),
+            hn::ConcatUpperUpper(d, even23, even01), hn::ConcatUpperUpper(d, odd23, odd01)};
   } else if constexpr (max_lanes == 2) {
     const V first_low = hn::LoadU(d, base + 4 * b[0]), first_high = hn::LoadU(d, base + 4 * b[0] + 2);
     const V second_low = hn::LoadU(d, base + 4 * b[1]), second_high = hn::LoadU(d, base + 4 * b[1] + 2);
@@ -258,17 +257,16 @@ struct KeptPairs {
 
 // The first sweep: b in a's list with |r_ab| < support (and b fluid when a is not).
 template <int Dim, class Space>
-void keep_pairs_inside(D d, const Space& space, const NeighbourList<Dim>& neighbours, const RatesInput<Dim>& in,
+void keep_pairs_inside(D d, const Space& space, const NeighbourList<Dim>& neighbours, std::span<const Record> places,
                        double support2, std::size_t a, bool need_fluid_b, KeptPairs<Dim>& kept) {
   const DI di;
   const D32 d32;
   const std::size_t lanes = hn::Lanes(d);
   const std::span<const std::uint32_t> list = neighbours.of(a);
-  const double* x = in.position.data()->data();
-  const bool fluid_a = in.kind[a] == Kind::fluid;
+  const bool fluid_a = places[a][fluid_flag] > 0.0;
   kept.reserve(list.size() + lanes);
   std::array<V, Dim> x_a;
-  for (int k = 0; k < Dim; ++k) x_a[k] = hn::Set(d, x[a * Dim + static_cast<std::size_t>(k)]);
+  for (int k = 0; k < Dim; ++k) x_a[k] = hn::Set(d, places[a][static_cast<std::size_t>(k)]);
   std::size_t count = 0;
   alignas(64) std::array<std::int32_t, max_lanes> padded;
   const PackingTable& packing = PackingTable::instance();
@@ -287,28 +285,17 @@ void keep_pairs_inside(D d, const Space& space, const NeighbourList<Dim>& neighb
       indices = padded.data();
     }
     const hn::Vec<DI> b = hn::PromoteTo(di, hn::LoadU(d32, indices));
-    const hn::Vec<DI> offset = component_offset<Dim>(b);
+    const std::array<V, 4> place_b = load_records(d, places.data(), indices, b);
     std::array<V, Dim> r;
-    load_vectors<Dim>(d, x, indices, offset, r);
-    for (int k = 0; k < Dim; ++k) r[k] = x_a[k] - r[k];
+    for (int k = 0; k < Dim; ++k) r[k] = x_a[k] - place_b[static_cast<std::size_t>(k)];
     displace<Dim>(d, space, r);
     const V r2 = dot<Dim>(r, r);
-    const M keep = hn::And(r2 < hn::Set(d, support2), hn::FirstN(d, here));
+    M keep = hn::And(r2 < hn::Set(d, support2), hn::FirstN(d, here));
+    if (!fluid_a) keep = hn::And(keep, place_b[fluid_flag] > hn::Zero(d));
     std::uint8_t bits = 0;
     hn::StoreMaskBits(d, keep, &bits);
-    // Whether each b is fluid, as mask bits: the kinds are bytes, which no gather loads.
-    std::uint8_t fluid_bits = 0;
-    if (need_fluid_b || !fluid_a) {
-      for (std::size_t lane = 0; lane < lanes; ++lane)
-        fluid_bits |= static_cast<std::uint8_t>(
-            static_cast<unsigned>(in.kind[static_cast<std::size_t>(indices[lane])] == Kind::fluid) << lane);
-      if (!fluid_a) bits &= fluid_bits;
-    }
     const auto permutation = packing[bits];
-    if (need_fluid_b) {
-      const V fluid_b = hn::IfThenElseZero(hn::LoadMaskBits(d, &fluid_bits), hn::Set(d, 1.0));
-      hn::StoreU(hn::TableLookupLanes(fluid_b, permutation), d, fluid_out + count);
-    }
+    if (need_fluid_b) hn::StoreU(hn::TableLookupLanes(place_b[fluid_flag], permutation), d, fluid_out + count);
     for (int k = 0; k < Dim; ++k) hn::StoreU(hn::TableLookupLanes(r[k], permutation), d, r_out[k] + count);
     hn::StoreU(hn::TableLookupLanes(r2, permutation), d, r2_out + count);
     hn::StoreU(hn::BitCast(di, hn::TableLookupLanes(hn::BitCast(d, b), permutation)), di, index_out + count);
@@ -342,14 +329,20 @@ void pair_pass(const Kernel& kernel, const Viscosity& viscosity, const Space& sp
   const bool viscous_is_velocity = viscous_v == v;
   // The calling thread's buffer, kept between passes (no allocation per pass); the threads of
   // the region below see it through the span, not through their own thread_local copies.
-  thread_local std::vector<Scalars> buffer;
-  buffer.resize(in.position.size());
-  const std::span<Scalars> scalars(buffer);
+  thread_local std::vector<Record> buffer;
+  buffer.resize(2 * in.position.size());
+  const std::span<Record> places(buffer.data(), in.position.size());
+  const std::span<Record> scalars(buffer.data() + in.position.size(), in.position.size());
 #pragma omp parallel
   {
 #pragma omp for schedule(static)
-    for (std::int64_t i = 0; i < n; ++i)
+    for (std::int64_t i = 0; i < n; ++i) {
+      Record place{};
+      for (int k = 0; k < Dim; ++k) place[static_cast<std::size_t>(k)] = in.position[i][k];
+      place[fluid_flag] = in.kind[i] == Kind::fluid ? 1.0 : 0.0;
+      places[i] = place;
       scalars[i] = {in.density[i], in.pressure[i], in.mass[i], in.sound_speed[i]};
+    }
     KeptPairs<Dim> kept;
 #pragma omp for schedule(static)
     for (std::int64_t signed_a = 0; signed_a < n; ++signed_a) {
@@ -357,7 +350,7 @@ void pair_pass(const Kernel& kernel, const Viscosity& viscosity, const Space& sp
       const bool fluid_a = in.kind[a] == Kind::fluid;
       const bool wall_a = in.kind[a] == Kind::wall;
       const bool diffuse = Diffusion::enabled && fluid_a && (!Momentum || !wall_a);
-      keep_pairs_inside(d, space, neighbours, in, support2, a, diffuse, kept);
+      keep_pairs_inside<Dim>(d, space, neighbours, places, support2, a, diffuse, kept);
       std::array<V, Dim> v_a, viscous_v_a, acceleration;
       for (int k = 0; k < Dim; ++k) {
         v_a[k] = hn::Set(d, v[a * Dim + static_cast<std::size_t>(k)]);
@@ -385,12 +378,12 @@ void pair_pass(const Kernel& kernel, const Viscosity& viscosity, const Space& sp
           grad[k] = factor * r[k];
           v_ab[k] = v_a[k] - v_ab[k];
         }
-        const NeighbourScalars scalars_b = load_scalars(d, scalars.data(), kept_index + first, b);
-        const V mass_b = scalars_b.mass;
+        const std::array<V, 4> scalars_b = load_records(d, scalars.data(), kept_index + first, b);
+        const V mass_b = scalars_b[mass];
         rate = hn::MulAdd(mass_b, dot<Dim>(v_ab, grad), rate);  // eq. (6)
         const bool forces = Momentum && !wall_a;
         if (!forces && !diffuse) continue;
-        const V rho_b = scalars_b.density;
+        const V rho_b = scalars_b[density];
         const V inverse_rho_b = hn::Set(d, 1.0) / rho_b;
         const V inverse_r2_eta2 = hn::Set(d, 1.0) / (r2 + hn::Set(d, eta2));
         const V r_dot_grad = dot<Dim>(r, grad);
@@ -403,7 +396,7 @@ void pair_pass(const Kernel& kernel, const Viscosity& viscosity, const Space& sp
           }
         if constexpr (Momentum) {
           if (!forces) continue;
-          const V p_over_rho2_b = scalars_b.pressure * (inverse_rho_b * inverse_rho_b);
+          const V p_over_rho2_b = scalars_b[pressure] * (inverse_rho_b * inverse_rho_b);
           const V pressure = hn::Neg(mass_b * (p_over_rho2_a + p_over_rho2_b));  // eq. (5)
           for (int k = 0; k < Dim; ++k) acceleration[k] = hn::MulAdd(pressure, grad[k], acceleration[k]);
           std::array<V, Dim> viscous_v_ab = v_ab;
@@ -413,7 +406,7 @@ void pair_pass(const Kernel& kernel, const Viscosity& viscosity, const Space& sp
           }
           add_viscous<Dim>(d, viscosity,
                            ViscousPairs<Dim>{r, viscous_v_ab, grad, r_dot_grad, inverse_r2_eta2, rho_a, rho_b, mass_b,
-                                             scalars_b.sound_speed},
+                                             scalars_b[sound_speed]},
                            in.sound_speed[a], acceleration);
           signal = hn::Max(signal, hn::Abs(hn::Set(d, h) * dot<Dim>(v_ab, r) * inverse_r2_eta2));
         }
