@@ -43,6 +43,7 @@ add_library(impulse
   src/step/neighbour_passes.cpp
   src/step/rate_evaluation.cpp
   src/fluid/vector_rates.cpp
+  src/fluid/vector_rates_stress.cpp
   src/step/particle_passes.cpp
   src/step/body_motion.cpp
   src/integrators/sequences.cpp
@@ -74,7 +75,7 @@ add_library(impulse
   src/scene/scene_readers.cpp
 )
 target_include_directories(impulse PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-# Highway's per-instruction-set compilation includes src/fluid/vector_rates.cpp again by that path.
+# Highway's per-instruction-set compilation includes src/fluid/vector_rates*.cpp again by that path.
 target_include_directories(impulse PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(impulse
   PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json

@@ -14,22 +14,6 @@ namespace impulse::passes {
 
 namespace {
 
-template <class Viscosity>
-constexpr bool central_form =
-    std::is_same_v<Viscosity, fluid::CentralViscosity> || std::is_same_v<Viscosity, fluid::CentralSpsViscosity>;
-
-// The (viscosity, correction) pairs the generic pair pass is compiled for: the loader refuses
-// "bonet_lok" with artificial viscosity and any correction with the central form, and the
-// corrected Lo & Shao term has its own fused pass.
-template <class Viscosity, class Correction>
-constexpr bool generic_pair_pass() {
-  constexpr bool refused =
-      (std::is_same_v<Viscosity, fluid::ArtificialViscosity> && std::is_same_v<Correction, fluid::CorrectViscous>) ||
-      (central_form<Viscosity> && !std::is_same_v<Correction, fluid::NoCorrection>);
-  constexpr bool fused = std::is_same_v<Viscosity, fluid::LaminarViscosity> && Correction::viscous;
-  return !refused && !fused;
-}
-
 // Which passes run before and as the pair pass.
 struct RatePasses {
   bool corrected;       // a Bonet-Lok correction is on
@@ -136,7 +120,7 @@ void pair_pass(State<Dim>& s, const Methods<Dim>& m, std::span<const Vec<Dim>> v
       [&](const auto& kernel, const auto& viscosity, const auto& correction, const auto& space, const auto& diffusion) {
         using Viscosity = std::decay_t<decltype(viscosity)>;
         using Correction = std::decay_t<decltype(correction)>;
-        if constexpr (generic_pair_pass<Viscosity, Correction>())
+        if constexpr (fluid::generic_pair_pass<Viscosity, Correction>())
           fluid::continuity_and_momentum<Dim, Correction>(kernel, viscosity, space, s.neighbours, in,
                                                           m.settings.gravity, out, diffusion);
       },

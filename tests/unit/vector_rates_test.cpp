@@ -1,8 +1,8 @@
 // The vector pair passes (fluid/vector_rates.hpp) against the scalar reference of rates.hpp, on
 // jittered particles with random velocities, densities and pressures, fluid beside wall and body
 // particles, a neighbour list whose skin lists pairs outside the support: every kernel, every
-// viscosity model and density diffusion the vector passes cover, open and periodic space, 2D and
-// 3D, on every instruction set this CPU runs. The two sum the same terms in another order, so
+// viscosity model with every correction the vector passes cover, every density diffusion, open
+// and periodic space, 2D and 3D, on every instruction set this CPU runs. The two sum the same terms in another order, so
 // they agree to round-off: relative 1e-12 of the field's largest value.
 #include <gtest/gtest.h>
 #include <hwy/targets.h>
@@ -10,6 +10,7 @@
 #include <cmath>
 #include <random>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "impulse/fluid/eos_tait.hpp"
@@ -96,8 +97,43 @@ std::vector<double> components(const std::vector<Vec<Dim>>& v) {
 }
 
 std::vector<fluid::AnyViscosity> models(double h) {
-  return {fluid::ArtificialViscosity{0.1, h}, fluid::LaminarViscosity{1e-3}, fluid::CentralViscosity{1e-3}};
+  const fluid::SpsConstants sps{0.12, 0.0066, 1.3 * h};
+  return {fluid::ArtificialViscosity{0.1, h},
+          fluid::LaminarViscosity{1e-3},
+          fluid::CentralViscosity{1e-3},
+          fluid::LaminarSpsViscosity{fluid::LaminarViscosity{1e-3}, sps},
+          fluid::StressViscosity{1e-3, sps},
+          fluid::CentralSpsViscosity{fluid::CentralViscosity{1e-3}, sps}};
 }
+
+std::vector<fluid::AnyCorrection> corrections() {
+  return {fluid::NoCorrection{}, fluid::CorrectViscous{}, fluid::CorrectAll{}};
+}
+
+// Random per-particle fields of the stress models and the correction: L_a near I on the fluid
+// (I elsewhere, as the correction passes leave it), tau/rho, nu_t and k.
+template <int Dim>
+struct ExtraFields {
+  std::vector<Mat<Dim>> correction, stress;
+  std::vector<double> eddy_viscosity, isotropic;
+
+  ExtraFields(const ParticleSet<Dim>& p, std::uint32_t seed) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> unit(-1.0, 1.0);
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      Mat<Dim> l = Mat<Dim>::Identity(), t;
+      for (int r = 0; r < Dim; ++r)
+        for (int c = 0; c < Dim; ++c) {
+          if (p.kind[i] == Kind::fluid) l(r, c) += 0.2 * unit(rng);
+          t(r, c) = 0.05 * unit(rng);
+        }
+      correction.push_back(l);
+      stress.push_back(0.5 * (t + t.transpose()));
+      eddy_viscosity.push_back(1e-4 * (1.0 + unit(rng)));
+      isotropic.push_back(1e-3 * (1.0 + unit(rng)));
+    }
+  }
+};
 
 std::vector<fluid::AnyDensityDiffusion> diffusions(double h) {
   const fluid::MolteniColagrossiDiffusion plain{0.1 * h * 20.0};
@@ -127,24 +163,37 @@ void compare_all(int side) {
         Block<Dim> block(kernel_type, periodic, side, 7u + static_cast<std::uint32_t>(kernel_type));
         const auto& p = block.particles;
         const AnyKernel<Dim> kernel = make_kernel<Dim>(kernel_type, block.h);
-        const fluid::AnyCorrection correction = fluid::NoCorrection{};
-        const fluid::RatesInput<Dim> in{p.position,    p.velocity, p.density, p.pressure,
-                                        p.sound_speed, p.mass,     p.kind,    p.velocity};
+        const ExtraFields<Dim> extra(p, 11u);
+        fluid::RatesInput<Dim> in{p.position,    p.velocity, p.density, p.pressure,
+                                  p.sound_speed, p.mass,     p.kind,    p.velocity};
+        in.correction = extra.correction;
+        in.sps_stress = extra.stress;
+        in.eddy_viscosity = extra.eddy_viscosity;
+        in.sps_isotropic = extra.isotropic;
         const Vec<Dim> gravity = -9.81 * Vec<Dim>::Unit(Dim - 1);
         for (const auto& viscosity : models(block.h))
+          for (const auto& correction : corrections())
           for (const auto& diffusion : diffusions(block.h)) {
-            ASSERT_TRUE(fluid::vector::covers(viscosity, correction));
+            const bool compiled = std::visit(
+                [](const auto& model, const auto& corrected) {
+                  return fluid::generic_pair_pass<std::decay_t<decltype(model)>, std::decay_t<decltype(corrected)>>();
+                },
+                viscosity, correction);
+            ASSERT_EQ(fluid::vector::covers(viscosity, correction), compiled);
+            if (!compiled) continue;
             const std::size_t n = p.size();
             std::vector<double> rate_s(n), rate_v(n), signal_s(n), signal_v(n), continuity_s(n), continuity_v(n);
             std::vector<Vec<Dim>> acceleration_s(n), acceleration_v(n);
             std::visit(
-                [&](const auto& k, const auto& model, const auto& space, const auto& diff) {
-                  fluid::continuity_and_momentum<Dim, fluid::NoCorrection>(
-                      k, model, space, block.neighbours, in, gravity,
-                      fluid::RatesOutput<Dim>{rate_s, acceleration_s, signal_s}, diff);
+                [&](const auto& k, const auto& model, const auto& corrected, const auto& space, const auto& diff) {
+                  using Correction = std::decay_t<decltype(corrected)>;
+                  if constexpr (fluid::generic_pair_pass<std::decay_t<decltype(model)>, Correction>())
+                    fluid::continuity_and_momentum<Dim, Correction>(
+                        k, model, space, block.neighbours, in, gravity,
+                        fluid::RatesOutput<Dim>{rate_s, acceleration_s, signal_s}, diff);
                   fluid::continuity<Dim>(k, space, block.neighbours, in, continuity_s, diff);
                 },
-                kernel, viscosity, block.space, diffusion);
+                kernel, viscosity, correction, block.space, diffusion);
             const fluid::vector::PairPassArguments<Dim> args{kernel,       viscosity,        correction, block.space,
                                                              diffusion, block.neighbours, in};
             fluid::vector::continuity_and_momentum(args, gravity,
@@ -152,7 +201,8 @@ void compare_all(int side) {
             fluid::vector::continuity(args, continuity_v);
             const std::string what = std::string(hwy::TargetName(target)) + ", kernel " +
                                      std::to_string(static_cast<int>(kernel_type)) + (periodic ? ", periodic" : "") +
-                                     ", viscosity " + std::to_string(viscosity.index()) + ", diffusion " +
+                                     ", viscosity " + std::to_string(viscosity.index()) + ", correction " +
+                                     std::to_string(correction.index()) + ", diffusion " +
                                      std::to_string(diffusion.index());
             for (const double e :
                  {relative_difference<Dim>(rate_v, rate_s), relative_difference<Dim>(signal_v, signal_s),

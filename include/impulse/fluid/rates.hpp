@@ -18,6 +18,7 @@
 #include <cmath>
 #include <cstdint>
 #include <span>
+#include <type_traits>
 
 #include "impulse/fluid/bonet_lok.hpp"
 #include "impulse/fluid/central_viscosity.hpp"
@@ -52,6 +53,18 @@ struct RatesOutput {
   std::span<Vec<Dim>> acceleration;  // m/s^2
   std::span<double> viscous_signal;  // max_b |h v_ab.r_ab / (r_ab^2 + 0.01h^2)|, m/s (time step)
 };
+
+// The (viscosity, correction) pairs continuity_and_momentum is compiled for: the loader refuses
+// "bonet_lok" with artificial viscosity and any correction with the central forms, and the
+// corrected Lo & Shao term has a fused pass of its own (lo_shao_corrected.hpp).
+template <class Viscosity, class Correction>
+constexpr bool generic_pair_pass() {
+  constexpr bool central = std::is_same_v<Viscosity, CentralViscosity> || std::is_same_v<Viscosity, CentralSpsViscosity>;
+  constexpr bool refused = (std::is_same_v<Viscosity, ArtificialViscosity> && std::is_same_v<Correction, CorrectViscous>) ||
+                           (central && !std::is_same_v<Correction, NoCorrection>);
+  constexpr bool fused = std::is_same_v<Viscosity, LaminarViscosity> && Correction::viscous;
+  return !refused && !fused;
+}
 
 // The models whose pair term needs only the pair (artificial, Lo & Shao, central laminar).
 template <int Dim, class Model>

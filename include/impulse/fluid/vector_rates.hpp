@@ -3,7 +3,7 @@
 // lanes as the CPU's widest instruction set offers (Highway's run-time dispatch picks AVX-512,
 // AVX2 or SSE4 once, at the first call). The scalar passes of rates.hpp stay the reference: the
 // vector passes compute the same terms (the unit test compares them to round-off) and cover the
-// scenes' common options; `covers` says which, and the step runs the scalar pass otherwise.
+// options `covers` names; the step runs the scalar pass otherwise.
 //
 // Per particle a the pass runs twice over its neighbour list: the first sweep gathers the
 // neighbours' positions, measures r_ab and keeps, packed, the pairs inside the support (a Verlet
@@ -38,8 +38,9 @@ struct PairPassArguments {
 std::string instruction_set();
 int lanes();
 
-// Whether a vector pass exists for these options: uncorrected artificial, Lo & Shao or central
-// laminar viscosity, with any kernel, space and density diffusion (and the CPU has lanes).
+// Whether a vector pass exists for these options: every model and correction the scalar pass
+// continuity_and_momentum is compiled for (all but the corrected Lo & Shao term, which has a
+// fused pass), with any kernel, space and density diffusion, where the CPU has lanes.
 bool covers(const AnyViscosity& viscosity, const AnyCorrection& correction);
 
 // continuity_and_momentum of rates.hpp; call only where covers() is true.
@@ -48,5 +49,10 @@ void continuity_and_momentum(const PairPassArguments<3>& args, const Vec<3>& gra
 // continuity of rates.hpp (args.viscosity and args.correction unused); call only where lanes() > 0.
 void continuity(const PairPassArguments<2>& args, std::span<double> density_rate);
 void continuity(const PairPassArguments<3>& args, std::span<double> density_rate);
+
+namespace detail {  // the models with a stress or eddy viscosity per particle (vector_rates_stress.cpp)
+void stress_pair_pass(const PairPassArguments<2>& args, const Vec<2>& gravity, const RatesOutput<2>& out);
+void stress_pair_pass(const PairPassArguments<3>& args, const Vec<3>& gravity, const RatesOutput<3>& out);
+}  // namespace detail
 
 }  // namespace impulse::fluid::vector
