@@ -15,7 +15,9 @@
 #include "impulse/fluid/eos_tait.hpp"
 #include "impulse/fluid/lo_shao_corrected.hpp"
 #include "impulse/fluid/rates.hpp"
+#ifndef IMPULSE_SCALAR_ONLY  // the single-precision probe times the scalar passes only
 #include "impulse/fluid/vector_rates.hpp"
+#endif
 
 using namespace impulse;
 
@@ -117,6 +119,7 @@ void pair_pass(benchmark::State& state) {
   });
 }
 
+#ifndef IMPULSE_SCALAR_ONLY
 // The same pass on SIMD lanes (fluid/vector_rates.hpp), the instruction set Highway picks.
 void pair_pass_vector(benchmark::State& state) {
   time_pair_pass(state, [](const Block& block, const auto& in, const auto& out) {
@@ -155,6 +158,8 @@ void pair_pass_model(benchmark::State& state) {
     }
   });
 }
+
+#endif
 
 // The paper's viscous model with and without its correction: Lo & Shao laminar viscosity, and
 // the same with L_a grad W in the viscous term (L_a summed in the same sweep).
@@ -199,6 +204,7 @@ void drop_pair_pass_laminar_corrected(benchmark::State& state) {
 
 BENCHMARK(neighbour_rebuild)->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(pair_pass)->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond)->UseRealTime();
+#ifndef IMPULSE_SCALAR_ONLY
 BENCHMARK(pair_pass_vector)->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond)->UseRealTime();
 #define IMPULSE_PAIR_PASS_MODEL(KERNEL, MODEL)                                                                        \
   BENCHMARK(pair_pass_model<Lanes::scalar, kernels::KERNEL<2>, fluid::MODEL>)                                        \
@@ -218,6 +224,7 @@ IMPULSE_PAIR_PASS_MODEL(CubicSpline, CentralViscosity);
 IMPULSE_PAIR_PASS_MODEL(Quadratic, ArtificialViscosity);
 IMPULSE_PAIR_PASS_MODEL(Quadratic, LaminarViscosity);
 IMPULSE_PAIR_PASS_MODEL(Quadratic, CentralViscosity);
+#endif
 BENCHMARK(pair_pass_laminar)->Arg(40'000)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(pair_pass_laminar_corrected)->Arg(40'000)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(drop_pair_pass_laminar)->Arg(25'600)->Unit(benchmark::kMillisecond)->UseRealTime();

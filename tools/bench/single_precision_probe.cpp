@@ -21,6 +21,7 @@
 #include <vector>
 
 // Only the project's headers, all included below this line, see the substitution.
+#define IMPULSE_SCALAR_ONLY
 #define double float
 #include "microbench.cpp"
 #undef double
