@@ -53,7 +53,7 @@ set_tests_properties(cli_pipeline_artificial PROPERTIES LABELS unit
 add_test(NAME cli_pipeline_kick_drift_kick COMMAND impulse_cli check ${PROJECT_SOURCE_DIR}/scenes/cylinder_entry_2d.json
   --set "/time={\"integrator\": \"kick_drift_kick\", \"cfl\": 0.8, \"end\": 0.1}")
 set_tests_properties(cli_pipeline_kick_drift_kick PROPERTIES LABELS unit
-  PASS_REGULAR_EXPRESSION "density rate +wendland_c2, no density diffusion, at the half step.*equation of state.*boundary pressure +extrapolated from the fluid \\(Adami et al. 2012\\), with the bodies' accelerations.*density rate \\+ forces.*loads on bodies.*kick +v\\^\\{n\\+1\\} = v\\^\\{n\\+1/2\\} \\+ dt/2 a\\^\\{n\\+1\\}")
+  PASS_REGULAR_EXPRESSION "density rate +wendland_c2, no density diffusion, (SIMD [^,]+, [0-9]+ pairs a time|scalar), at the half step.*equation of state.*boundary pressure +extrapolated from the fluid \\(Adami et al. 2012\\), with the bodies' accelerations.*density rate \\+ forces.*loads on bodies.*kick +v\\^\\{n\\+1\\} = v\\^\\{n\\+1/2\\} \\+ dt/2 a\\^\\{n\\+1\\}")
 add_test(NAME cli_pipeline_corrected COMMAND impulse_cli check ${PROJECT_SOURCE_DIR}/scenes/scott_russell_coupled_2d.json
   --set "/viscosity={\"model\": \"laminar_sps\", \"correction\": \"bonet_lok\"}")
 set_tests_properties(cli_pipeline_corrected PROPERTIES LABELS unit
