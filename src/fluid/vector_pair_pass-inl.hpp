@@ -9,14 +9,14 @@
 #define IMPULSE_VECTOR_PAIR_PASS_INL_
 #endif
 
+#include <hwy/highway.h>
+
 #include <algorithm>
 #include <array>
 #include <cstdint>
 #include <span>
 #include <type_traits>
 #include <vector>
-
-#include <hwy/highway.h>
 
 #include "impulse/fluid/vector_rates.hpp"
 
@@ -31,10 +31,9 @@ namespace hn = hwy::HWY_NAMESPACE;
 using D = hn::ScalableTag<double>;
 using V = hn::Vec<D>;
 using M = hn::Mask<D>;
-using DI = hn::RebindToSigned<D>;       // 64-bit lanes of neighbour indices
+using DI = hn::RebindToSigned<D>;         // 64-bit lanes of neighbour indices
 using D32 = hn::Rebind<std::int32_t, D>;  // the list's 32-bit indices, as many
 constexpr std::size_t max_lanes = HWY_LANES(double);
-
 
 // F = (dW/dr) / r on lanes inside the support (kernels/*.hpp, the same formulas).
 template <int Dim>
@@ -108,7 +107,8 @@ std::array<V, 4> load_records(D d, const Record* records, const Index* b, hn::Ve
   if constexpr (max_lanes == 4) {
     const V s0 = hn::LoadU(d, base + 4 * b[0]), s1 = hn::LoadU(d, base + 4 * b[1]);
     const V s2 = hn::LoadU(d, base + 4 * b[2]), s3 = hn::LoadU(d, base + 4 * b[3]);
-    const V even01 = hn::InterleaveLower(d, s0, s1), odd01 = hn::InterleaveUpper(d, s0, s1);  // [f0 f0 | f2 f2], [f1 f1 | f3 f3]
+    const V even01 = hn::InterleaveLower(d, s0, s1),
+            odd01 = hn::InterleaveUpper(d, s0, s1);  // [f0 f0 | f2 f2], [f1 f1 | f3 f3]
     const V even23 = hn::InterleaveLower(d, s2, s3), odd23 = hn::InterleaveUpper(d, s2, s3);
     return {hn::ConcatLowerLower(d, even23, even01), hn::ConcatLowerLower(d, odd23, odd01),
             hn::ConcatUpperUpper(d, even23, even01), hn::ConcatUpperUpper(d, odd23, odd01)};
@@ -137,14 +137,14 @@ void displace(D d, const boundaries::PeriodicSpace<Dim>& space, std::array<V, Di
 }
 
 // The density-diffusion terms of density_diffusion.hpp on lanes.
-inline V diffusion_rate(D d, const MolteniColagrossiDiffusion& diffusion, V r_dot_grad, V inverse_r2_eta2, V rho_a, V rho_b,
-                 V volume_b) {
+inline V diffusion_rate(D d, const MolteniColagrossiDiffusion& diffusion, V r_dot_grad, V inverse_r2_eta2, V rho_a,
+                        V rho_b, V volume_b) {
   return hn::Set(d, -diffusion.delta_h_c0) * volume_b * hn::Set(d, 2.0) * (rho_b - rho_a) * r_dot_grad *
          inverse_r2_eta2;
 }
 template <int Dim>
-V diffusion_rate(D d, const FourtakasDiffusion& diffusion, const std::array<V, Dim>& r, V r_dot_grad,
-                 V inverse_r2_eta2, V rho_a, V rho_b, V volume_b) {
+V diffusion_rate(D d, const FourtakasDiffusion& diffusion, const std::array<V, Dim>& r, V r_dot_grad, V inverse_r2_eta2,
+                 V rho_a, V rho_b, V volume_b) {
   V g_dot_r_ba = hn::Zero(d);
   for (int k = 0; k < Dim; ++k)
     g_dot_r_ba = g_dot_r_ba - hn::Set(d, diffusion.gravity[static_cast<std::size_t>(k)]) * r[k];
@@ -175,9 +175,9 @@ struct ViscousPairs {
 // The models with a stress or an eddy viscosity per particle, from a pass before the pair pass:
 // their pair passes are compiled in a translation unit of their own (vector_rates_stress.cpp).
 template <class Viscosity>
-constexpr bool stress_family = std::is_same_v<Viscosity, LaminarSpsViscosity> ||
-                               std::is_same_v<Viscosity, StressViscosity> ||
-                               std::is_same_v<Viscosity, CentralSpsViscosity>;
+constexpr bool stress_family =
+    std::is_same_v<Viscosity, LaminarSpsViscosity> || std::is_same_v<Viscosity, StressViscosity> ||
+    std::is_same_v<Viscosity, CentralSpsViscosity>;
 
 // The viscous accelerations of rates.hpp's viscous_acceleration, added to `acceleration`.
 template <int Dim>
@@ -229,7 +229,7 @@ std::array<V, Dim * Dim> load_matrices(D d, std::span<const Mat<Dim>> matrices, 
 // sum_b m_b (tau_b/rho_b^2 + tau_a/rho_a^2) . grad_a W_ab, with tau/rho in in.sps_stress.
 template <int Dim>
 void add_stress(D d, const ViscousPairs<Dim>& p, std::array<V, Dim>& acceleration) {
-  const std::array<V, Dim * Dim> stress_b = load_matrices<Dim>(d, p.in.sps_stress, p.b, p.b_lanes);
+  const std::array<V, Dim* Dim> stress_b = load_matrices<Dim>(d, p.in.sps_stress, p.b, p.b_lanes);
   const Mat<Dim> stress_a = p.in.sps_stress[p.a] / p.in.density[p.a];
   for (int k = 0; k < Dim; ++k) {
     V sum = hn::Zero(d);
@@ -253,8 +253,8 @@ void add_viscous(D d, const StressViscosity&, const ViscousPairs<Dim>& p, std::a
 template <int Dim>
 void add_viscous(D d, const CentralSpsViscosity& model, const ViscousPairs<Dim>& p, std::array<V, Dim>& acceleration) {
   const V eddy_b = hn::GatherIndex(d, p.in.eddy_viscosity.data(), p.b_lanes);
-  const V pair_viscosity = hn::Set(d, model.laminar.kinematic_viscosity) +
-                           hn::Set(d, 0.5) * (hn::Set(d, p.in.eddy_viscosity[p.a]) + eddy_b);
+  const V pair_viscosity =
+      hn::Set(d, model.laminar.kinematic_viscosity) + hn::Set(d, 0.5) * (hn::Set(d, p.in.eddy_viscosity[p.a]) + eddy_b);
   add_central<Dim>(d, pair_viscosity, p, acceleration);
   const V isotropic = hn::Set(d, p.in.sps_isotropic[p.a] / p.in.density[p.a]) +
                       hn::GatherIndex(d, p.in.sps_isotropic.data(), p.b_lanes) * p.inverse_rho_b;
@@ -368,8 +368,7 @@ void keep_pairs_inside(D d, const Space& space, const NeighbourList<Dim>& neighb
 template <int Dim, bool Momentum, class Correction, class Kernel, class Viscosity, class Space, class Diffusion>
 void pair_pass(const Kernel& kernel, const Viscosity& viscosity, const Space& space, const Diffusion& diffusion,
                const NeighbourList<Dim>& neighbours, const RatesInput<Dim>& in, const Vec<Dim>& gravity,
-               std::span<double> density_rate, std::span<Vec<Dim>> acceleration_out,
-               std::span<double> viscous_signal) {
+               std::span<double> density_rate, std::span<Vec<Dim>> acceleration_out, std::span<double> viscous_signal) {
   const D d;
   const DI di;
   const std::size_t lanes = hn::Lanes(d);
@@ -416,7 +415,8 @@ void pair_pass(const Kernel& kernel, const Viscosity& viscosity, const Space& sp
       const V p_over_rho2_a = hn::Set(d, in.pressure[a] / (rho_a_scalar * rho_a_scalar));
       std::array<V, Dim * Dim> correction_a;  // L_a, column-major (L = I off the fluid)
       if constexpr (Correction::viscous)
-        for (int e = 0; e < Dim * Dim; ++e) correction_a[static_cast<std::size_t>(e)] = hn::Set(d, in.correction[a].data()[e]);
+        for (int e = 0; e < Dim * Dim; ++e)
+          correction_a[static_cast<std::size_t>(e)] = hn::Set(d, in.correction[a].data()[e]);
       V rate = hn::Zero(d), signal = hn::Zero(d);
       std::array<const double*, Dim> kept_r;
       for (int k = 0; k < Dim; ++k) kept_r[k] = kept.r[k].data();
@@ -458,7 +458,8 @@ void pair_pass(const Kernel& kernel, const Viscosity& viscosity, const Space& sp
           if constexpr (Correction::viscous)
             for (int k = 0; k < Dim; ++k) {
               V sum = hn::Zero(d);
-              for (int j = 0; j < Dim; ++j) sum = hn::MulAdd(correction_a[static_cast<std::size_t>(k + j * Dim)], grad[j], sum);
+              for (int j = 0; j < Dim; ++j)
+                sum = hn::MulAdd(correction_a[static_cast<std::size_t>(k + j * Dim)], grad[j], sum);
               grad_corrected[k] = sum;
             }
           const std::array<V, Dim>& grad_pressure = Correction::pressure ? grad_corrected : grad;
@@ -469,10 +470,11 @@ void pair_pass(const Kernel& kernel, const Viscosity& viscosity, const Space& sp
             load_vectors<Dim>(d, viscous_v, kept_index + first, offset, viscous_v_ab);
             for (int k = 0; k < Dim; ++k) viscous_v_ab[k] = viscous_v_a[k] - viscous_v_ab[k];
           }
-          add_viscous<Dim>(d, viscosity,
-                           ViscousPairs<Dim>{r, viscous_v_ab, grad_corrected, inverse_r2_eta2, rho_a, rho_b,
-                                             inverse_rho_b, mass_b, scalars_b[sound_speed], in, a, kept_index + first, b},
-                           acceleration);
+          add_viscous<Dim>(
+              d, viscosity,
+              ViscousPairs<Dim>{r, viscous_v_ab, grad_corrected, inverse_r2_eta2, rho_a, rho_b, inverse_rho_b, mass_b,
+                                scalars_b[sound_speed], in, a, kept_index + first, b},
+              acceleration);
           signal = hn::Max(signal, hn::Abs(hn::Set(d, h) * dot<Dim>(v_ab, r) * inverse_r2_eta2));
         }
       }

@@ -37,8 +37,12 @@ void continuity_of(const PairPassArguments<Dim>& args, std::span<double> density
       },
       args.kernel, args.space, args.diffusion);
 }
-void Continuity2(const PairPassArguments<2>& args, std::span<double> density_rate) { continuity_of<2>(args, density_rate); }
-void Continuity3(const PairPassArguments<3>& args, std::span<double> density_rate) { continuity_of<3>(args, density_rate); }
+void Continuity2(const PairPassArguments<2>& args, std::span<double> density_rate) {
+  continuity_of<2>(args, density_rate);
+}
+void Continuity3(const PairPassArguments<3>& args, std::span<double> density_rate) {
+  continuity_of<3>(args, density_rate);
+}
 
 #else
 
@@ -70,11 +74,12 @@ int lanes() { return HWY_DYNAMIC_DISPATCH(Lanes)(); }
 std::string instruction_set() { return lanes() > 0 ? HWY_DYNAMIC_DISPATCH(TargetName)() : "none"; }
 
 bool covers(const AnyViscosity& viscosity, const AnyCorrection& correction) {
-  return lanes() > 0 && std::visit(
-                            [](const auto& model, const auto& corrected) {
-                              return generic_pair_pass<std::decay_t<decltype(model)>, std::decay_t<decltype(corrected)>>();
-                            },
-                            viscosity, correction);
+  return lanes() > 0 &&
+         std::visit(
+             [](const auto& model, const auto& corrected) {
+               return generic_pair_pass<std::decay_t<decltype(model)>, std::decay_t<decltype(corrected)>>();
+             },
+             viscosity, correction);
 }
 
 namespace {

@@ -2,7 +2,6 @@
 // (laminar + SPS, the stress form, central + SPS), with and without the Bonet-Lok correction: a
 // translation unit of their own, so the two halves of the vector passes compile in parallel.
 #include "impulse/fluid/vector_rates.hpp"
-
 #include "src/fluid/vector_targets.hpp"
 #undef HWY_TARGET_INCLUDE
 #define HWY_TARGET_INCLUDE "src/fluid/vector_rates_stress.cpp"

@@ -2,8 +2,10 @@
 // jittered particles with random velocities, densities and pressures, fluid beside wall and body
 // particles, a neighbour list whose skin lists pairs outside the support: every kernel, every
 // viscosity model with every correction the vector passes cover, every density diffusion, open
-// and periodic space, 2D and 3D, on every instruction set this CPU runs. The two sum the same terms in another order, so
-// they agree to round-off: relative 1e-12 of the field's largest value.
+// and periodic space, 2D and 3D, on every instruction set this CPU runs. The two sum the same terms in another order,
+// so they agree to round-off: relative 1e-12 of the field's largest value.
+#include "impulse/fluid/vector_rates.hpp"
+
 #include <gtest/gtest.h>
 #include <hwy/targets.h>
 
@@ -15,7 +17,6 @@
 
 #include "impulse/fluid/eos_tait.hpp"
 #include "impulse/fluid/rates.hpp"
-#include "impulse/fluid/vector_rates.hpp"
 
 using namespace impulse;
 
@@ -52,10 +53,11 @@ struct Block {
       const double density = 1000.0 * (1.0 + 0.01 * unit(rng));
       particles.add(x, kind == Kind::wall ? Vec<Dim>::Zero() : v, density, density * std::pow(dp, Dim), kind);
     }
-    fluid::apply_equation_of_state(fluid::TaitEquationOfState{1000.0, 20.0, 7.0}, particles.density,
-                                   particles.pressure, particles.sound_speed);
+    fluid::apply_equation_of_state(fluid::TaitEquationOfState{1000.0, 20.0, 7.0}, particles.density, particles.pressure,
+                                   particles.sound_speed);
     const Vec<Dim> lower = Vec<Dim>::Zero(), upper = Vec<Dim>::Constant(side * dp);
-    const double support = std::visit([](const auto& k) { return k.support_radius(); }, make_kernel<Dim>(kernel_type, h));
+    const double support =
+        std::visit([](const auto& k) { return k.support_radius(); }, make_kernel<Dim>(kernel_type, h));
     const double skin = 0.8 * h;  // many listed pairs outside the support
     if (periodic) {
       boundaries::PeriodicSpace<Dim> p;
@@ -98,12 +100,9 @@ std::vector<double> components(const std::vector<Vec<Dim>>& v) {
 
 std::vector<fluid::AnyViscosity> models(double h) {
   const fluid::SpsConstants sps{0.12, 0.0066, 1.3 * h};
-  return {fluid::ArtificialViscosity{0.1, h},
-          fluid::LaminarViscosity{1e-3},
-          fluid::CentralViscosity{1e-3},
-          fluid::LaminarSpsViscosity{fluid::LaminarViscosity{1e-3}, sps},
-          fluid::StressViscosity{1e-3, sps},
-          fluid::CentralSpsViscosity{fluid::CentralViscosity{1e-3}, sps}};
+  return {fluid::ArtificialViscosity{0.1, h}, fluid::LaminarViscosity{1e-3},
+          fluid::CentralViscosity{1e-3},      fluid::LaminarSpsViscosity{fluid::LaminarViscosity{1e-3}, sps},
+          fluid::StressViscosity{1e-3, sps},  fluid::CentralSpsViscosity{fluid::CentralViscosity{1e-3}, sps}};
 }
 
 std::vector<fluid::AnyCorrection> corrections() {
@@ -173,46 +172,46 @@ void compare_all(int side) {
         const Vec<Dim> gravity = -9.81 * Vec<Dim>::Unit(Dim - 1);
         for (const auto& viscosity : models(block.h))
           for (const auto& correction : corrections())
-          for (const auto& diffusion : diffusions(block.h)) {
-            const bool compiled = std::visit(
-                [](const auto& model, const auto& corrected) {
-                  return fluid::generic_pair_pass<std::decay_t<decltype(model)>, std::decay_t<decltype(corrected)>>();
-                },
-                viscosity, correction);
-            ASSERT_EQ(fluid::vector::covers(viscosity, correction), compiled);
-            if (!compiled) continue;
-            const std::size_t n = p.size();
-            std::vector<double> rate_s(n), rate_v(n), signal_s(n), signal_v(n), continuity_s(n), continuity_v(n);
-            std::vector<Vec<Dim>> acceleration_s(n), acceleration_v(n);
-            std::visit(
-                [&](const auto& k, const auto& model, const auto& corrected, const auto& space, const auto& diff) {
-                  using Correction = std::decay_t<decltype(corrected)>;
-                  if constexpr (fluid::generic_pair_pass<std::decay_t<decltype(model)>, Correction>())
-                    fluid::continuity_and_momentum<Dim, Correction>(
-                        k, model, space, block.neighbours, in, gravity,
-                        fluid::RatesOutput<Dim>{rate_s, acceleration_s, signal_s}, diff);
-                  fluid::continuity<Dim>(k, space, block.neighbours, in, continuity_s, diff);
-                },
-                kernel, viscosity, correction, block.space, diffusion);
-            const fluid::vector::PairPassArguments<Dim> args{kernel,       viscosity,        correction, block.space,
-                                                             diffusion, block.neighbours, in};
-            fluid::vector::continuity_and_momentum(args, gravity,
-                                                   fluid::RatesOutput<Dim>{rate_v, acceleration_v, signal_v});
-            fluid::vector::continuity(args, continuity_v);
-            const std::string what = std::string(hwy::TargetName(target)) + ", kernel " +
-                                     std::to_string(static_cast<int>(kernel_type)) + (periodic ? ", periodic" : "") +
-                                     ", viscosity " + std::to_string(viscosity.index()) + ", correction " +
-                                     std::to_string(correction.index()) + ", diffusion " +
-                                     std::to_string(diffusion.index());
-            for (const double e :
-                 {relative_difference<Dim>(rate_v, rate_s), relative_difference<Dim>(signal_v, signal_s),
-                  relative_difference<Dim>(continuity_v, continuity_s),
-                  relative_difference<Dim>(components<Dim>(acceleration_v), components<Dim>(acceleration_s))}) {
-              EXPECT_LE(e, tolerance) << what;
-              worst = std::max(worst, e);
+            for (const auto& diffusion : diffusions(block.h)) {
+              const bool compiled = std::visit(
+                  [](const auto& model, const auto& corrected) {
+                    return fluid::generic_pair_pass<std::decay_t<decltype(model)>, std::decay_t<decltype(corrected)>>();
+                  },
+                  viscosity, correction);
+              ASSERT_EQ(fluid::vector::covers(viscosity, correction), compiled);
+              if (!compiled) continue;
+              const std::size_t n = p.size();
+              std::vector<double> rate_s(n), rate_v(n), signal_s(n), signal_v(n), continuity_s(n), continuity_v(n);
+              std::vector<Vec<Dim>> acceleration_s(n), acceleration_v(n);
+              std::visit(
+                  [&](const auto& k, const auto& model, const auto& corrected, const auto& space, const auto& diff) {
+                    using Correction = std::decay_t<decltype(corrected)>;
+                    if constexpr (fluid::generic_pair_pass<std::decay_t<decltype(model)>, Correction>())
+                      fluid::continuity_and_momentum<Dim, Correction>(
+                          k, model, space, block.neighbours, in, gravity,
+                          fluid::RatesOutput<Dim>{rate_s, acceleration_s, signal_s}, diff);
+                    fluid::continuity<Dim>(k, space, block.neighbours, in, continuity_s, diff);
+                  },
+                  kernel, viscosity, correction, block.space, diffusion);
+              const fluid::vector::PairPassArguments<Dim> args{kernel,    viscosity,        correction, block.space,
+                                                               diffusion, block.neighbours, in};
+              fluid::vector::continuity_and_momentum(args, gravity,
+                                                     fluid::RatesOutput<Dim>{rate_v, acceleration_v, signal_v});
+              fluid::vector::continuity(args, continuity_v);
+              const std::string what = std::string(hwy::TargetName(target)) + ", kernel " +
+                                       std::to_string(static_cast<int>(kernel_type)) + (periodic ? ", periodic" : "") +
+                                       ", viscosity " + std::to_string(viscosity.index()) + ", correction " +
+                                       std::to_string(correction.index()) + ", diffusion " +
+                                       std::to_string(diffusion.index());
+              for (const double e :
+                   {relative_difference<Dim>(rate_v, rate_s), relative_difference<Dim>(signal_v, signal_s),
+                    relative_difference<Dim>(continuity_v, continuity_s),
+                    relative_difference<Dim>(components<Dim>(acceleration_v), components<Dim>(acceleration_s))}) {
+                EXPECT_LE(e, tolerance) << what;
+                worst = std::max(worst, e);
+              }
+              ++cases;
             }
-            ++cases;
-          }
       }
   }
   hwy::SetSupportedTargetsForTest(0);

@@ -61,10 +61,11 @@ struct Lattice {
 template <class Kernel = kernels::WendlandC2<2>>
 struct WaterBlock : Lattice<Kernel> {
   explicit WaterBlock(std::int64_t count)
-      : Lattice<Kernel>(count, 0.01, Kernel{1.4142 * 0.01}, eos, false, [](double depth, double, double, auto&& jitter) {
-          const double vx = jitter(), vy = jitter();
-          return std::pair{Vec<2>(vx, vy), eos.density_at(1000.0 * 9.81 * depth * 0.01)};
-        }) {}
+      : Lattice<Kernel>(count, 0.01, Kernel{1.4142 * 0.01}, eos, false,
+                        [](double depth, double, double, auto&& jitter) {
+                          const double vx = jitter(), vy = jitter();
+                          return std::pair{Vec<2>(vx, vy), eos.density_at(1000.0 * 9.81 * depth * 0.01)};
+                        }) {}
   static constexpr fluid::TaitEquationOfState eos{1000.0, 20.0, 7.0};
 };
 using Block = WaterBlock<>;
@@ -206,14 +207,14 @@ BENCHMARK(neighbour_rebuild)->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->Unit(be
 BENCHMARK(pair_pass)->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond)->UseRealTime();
 #ifndef IMPULSE_SCALAR_ONLY
 BENCHMARK(pair_pass_vector)->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond)->UseRealTime();
-#define IMPULSE_PAIR_PASS_MODEL(KERNEL, MODEL)                                                                        \
-  BENCHMARK(pair_pass_model<Lanes::scalar, kernels::KERNEL<2>, fluid::MODEL>)                                        \
-      ->Arg(100'000)                                                                                                  \
-      ->Unit(benchmark::kMillisecond)                                                                                 \
-      ->UseRealTime();                                                                                                \
-  BENCHMARK(pair_pass_model<Lanes::vector, kernels::KERNEL<2>, fluid::MODEL>)                                        \
-      ->Arg(100'000)                                                                                                  \
-      ->Unit(benchmark::kMillisecond)                                                                                 \
+#define IMPULSE_PAIR_PASS_MODEL(KERNEL, MODEL)                                \
+  BENCHMARK(pair_pass_model<Lanes::scalar, kernels::KERNEL<2>, fluid::MODEL>) \
+      ->Arg(100'000)                                                          \
+      ->Unit(benchmark::kMillisecond)                                         \
+      ->UseRealTime();                                                        \
+  BENCHMARK(pair_pass_model<Lanes::vector, kernels::KERNEL<2>, fluid::MODEL>) \
+      ->Arg(100'000)                                                          \
+      ->Unit(benchmark::kMillisecond)                                         \
       ->UseRealTime()
 IMPULSE_PAIR_PASS_MODEL(WendlandC2, ArtificialViscosity);
 IMPULSE_PAIR_PASS_MODEL(WendlandC2, LaminarViscosity);

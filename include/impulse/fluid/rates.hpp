@@ -40,9 +40,9 @@ struct RatesInput {
   std::span<const double> sound_speed;
   std::span<const double> mass;
   std::span<const Kind> kind;
-  std::span<const Vec<Dim>> viscous_velocity;  // what the viscous terms see (walls mirrored or not)
-  std::span<const Mat<Dim>> correction = {};   // L_a, when a correction is on
-  std::span<const Mat<Dim>> sps_stress = {};   // tau/rho, for SPS and the stress form
+  std::span<const Vec<Dim>> viscous_velocity;   // what the viscous terms see (walls mirrored or not)
+  std::span<const Mat<Dim>> correction = {};    // L_a, when a correction is on
+  std::span<const Mat<Dim>> sps_stress = {};    // tau/rho, for SPS and the stress form
   std::span<const double> eddy_viscosity = {};  // nu_t, m^2/s, for the central form with SPS
   std::span<const double> sps_isotropic = {};   // k = (2/3) C_I Delta^2 |S|^2, m^2/s^2, likewise
 };
@@ -59,16 +59,18 @@ struct RatesOutput {
 // corrected Lo & Shao term has a fused pass of its own (lo_shao_corrected.hpp).
 template <class Viscosity, class Correction>
 constexpr bool generic_pair_pass() {
-  constexpr bool central = std::is_same_v<Viscosity, CentralViscosity> || std::is_same_v<Viscosity, CentralSpsViscosity>;
-  constexpr bool refused = (std::is_same_v<Viscosity, ArtificialViscosity> && std::is_same_v<Correction, CorrectViscous>) ||
-                           (central && !std::is_same_v<Correction, NoCorrection>);
+  constexpr bool central =
+      std::is_same_v<Viscosity, CentralViscosity> || std::is_same_v<Viscosity, CentralSpsViscosity>;
+  constexpr bool refused =
+      (std::is_same_v<Viscosity, ArtificialViscosity> && std::is_same_v<Correction, CorrectViscous>) ||
+      (central && !std::is_same_v<Correction, NoCorrection>);
   constexpr bool fused = std::is_same_v<Viscosity, LaminarViscosity> && Correction::viscous;
   return !refused && !fused;
 }
 
 // The models whose pair term needs only the pair (artificial, Lo & Shao, central laminar).
 template <int Dim, class Model>
-  requires requires(const Model& model, const Pair<Dim>& p) { model.acceleration(p); }
+requires requires(const Model& model, const Pair<Dim>& p) { model.acceleration(p); }
 inline Vec<Dim> viscous_acceleration(const Model& model, const Pair<Dim>& p, const RatesInput<Dim>&, std::size_t,
                                      std::size_t) {
   return model.acceleration(p);
