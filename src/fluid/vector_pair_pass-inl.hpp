@@ -181,7 +181,7 @@ constexpr bool stress_family =
 
 // The viscous accelerations of rates.hpp's viscous_acceleration, added to `acceleration`.
 template <int Dim>
-void add_viscous(D d, const ArtificialViscosity& model, const ViscousPairs<Dim>& p, std::array<V, Dim>& acceleration) {
+HWY_INLINE void add_viscous(D d, const ArtificialViscosity& model, const ViscousPairs<Dim>& p, std::array<V, Dim>& acceleration) {
   const V v_dot_r = dot<Dim>(p.v, p.r);
   const V mu = hn::Set(d, model.smoothing_length) * v_dot_r * p.inverse_r2_eta2;
   const V c_mean = hn::Set(d, 0.5) * (hn::Set(d, p.in.sound_speed[p.a]) + p.sound_speed_b);
@@ -191,7 +191,7 @@ void add_viscous(D d, const ArtificialViscosity& model, const ViscousPairs<Dim>&
   for (int k = 0; k < Dim; ++k) acceleration[k] = hn::MulAdd(factor, p.grad[k], acceleration[k]);
 }
 template <int Dim>
-void add_viscous(D d, const LaminarViscosity& model, const ViscousPairs<Dim>& p, std::array<V, Dim>& acceleration) {
+HWY_INLINE void add_viscous(D d, const LaminarViscosity& model, const ViscousPairs<Dim>& p, std::array<V, Dim>& acceleration) {
   const V factor =
       hn::Set(d, 4.0 * model.kinematic_viscosity) * dot<Dim>(p.r, p.grad) * p.inverse_r2_eta2 / (p.rho_a + p.rho_b);
   const V scaled = p.mass_b * factor;
@@ -199,14 +199,14 @@ void add_viscous(D d, const LaminarViscosity& model, const ViscousPairs<Dim>& p,
 }
 // CentralViscosity::acceleration with nu_ab per lane.
 template <int Dim>
-void add_central(D d, V pair_viscosity, const ViscousPairs<Dim>& p, std::array<V, Dim>& acceleration) {
+HWY_INLINE void add_central(D d, V pair_viscosity, const ViscousPairs<Dim>& p, std::array<V, Dim>& acceleration) {
   constexpr double xi = 2.0 * (Dim + 2);
   const V factor = hn::Set(d, 2.0 * xi) * pair_viscosity * dot<Dim>(p.v, p.r) * p.inverse_r2_eta2 / (p.rho_a + p.rho_b);
   const V scaled = p.mass_b * factor;
   for (int k = 0; k < Dim; ++k) acceleration[k] = hn::MulAdd(scaled, p.grad[k], acceleration[k]);
 }
 template <int Dim>
-void add_viscous(D d, const CentralViscosity& model, const ViscousPairs<Dim>& p, std::array<V, Dim>& acceleration) {
+HWY_INLINE void add_viscous(D d, const CentralViscosity& model, const ViscousPairs<Dim>& p, std::array<V, Dim>& acceleration) {
   add_central<Dim>(d, hn::Set(d, model.kinematic_viscosity), p, acceleration);
 }
 
@@ -228,7 +228,7 @@ std::array<V, Dim * Dim> load_matrices(D d, std::span<const Mat<Dim>> matrices, 
 
 // sum_b m_b (tau_b/rho_b^2 + tau_a/rho_a^2) . grad_a W_ab, with tau/rho in in.sps_stress.
 template <int Dim>
-void add_stress(D d, const ViscousPairs<Dim>& p, std::array<V, Dim>& acceleration) {
+HWY_INLINE void add_stress(D d, const ViscousPairs<Dim>& p, std::array<V, Dim>& acceleration) {
   const std::array<V, Dim* Dim> stress_b = load_matrices<Dim>(d, p.in.sps_stress, p.b, p.b_lanes);
   const Mat<Dim> stress_a = p.in.sps_stress[p.a] / p.in.density[p.a];
   for (int k = 0; k < Dim; ++k) {
@@ -241,17 +241,17 @@ void add_stress(D d, const ViscousPairs<Dim>& p, std::array<V, Dim>& acceleratio
   }
 }
 template <int Dim>
-void add_viscous(D d, const LaminarSpsViscosity& model, const ViscousPairs<Dim>& p, std::array<V, Dim>& acceleration) {
+HWY_INLINE void add_viscous(D d, const LaminarSpsViscosity& model, const ViscousPairs<Dim>& p, std::array<V, Dim>& acceleration) {
   add_viscous<Dim>(d, model.laminar, p, acceleration);
   add_stress<Dim>(d, p, acceleration);
 }
 template <int Dim>
-void add_viscous(D d, const StressViscosity&, const ViscousPairs<Dim>& p, std::array<V, Dim>& acceleration) {
+HWY_INLINE void add_viscous(D d, const StressViscosity&, const ViscousPairs<Dim>& p, std::array<V, Dim>& acceleration) {
   add_stress<Dim>(d, p, acceleration);
 }
 // nu0 + the pair's mean eddy viscosity, and the isotropic SPS stress as a pressure.
 template <int Dim>
-void add_viscous(D d, const CentralSpsViscosity& model, const ViscousPairs<Dim>& p, std::array<V, Dim>& acceleration) {
+HWY_INLINE void add_viscous(D d, const CentralSpsViscosity& model, const ViscousPairs<Dim>& p, std::array<V, Dim>& acceleration) {
   const V eddy_b = hn::GatherIndex(d, p.in.eddy_viscosity.data(), p.b_lanes);
   const V pair_viscosity =
       hn::Set(d, model.laminar.kinematic_viscosity) + hn::Set(d, 0.5) * (hn::Set(d, p.in.eddy_viscosity[p.a]) + eddy_b);
