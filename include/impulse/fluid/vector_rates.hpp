@@ -5,10 +5,11 @@
 // vector passes compute the same terms (the unit test compares them to round-off) and cover the
 // options `covers` names; the step runs the scalar pass otherwise.
 //
-// Per particle a the pass runs twice over its neighbour list: the first sweep gathers the
+// Per particle a the pass runs twice over its neighbour list: the first sweep loads the
 // neighbours' positions, measures r_ab and keeps, packed, the pairs inside the support (a Verlet
 // list with a skin of 0.8 h lists about twice as many); the second computes the pair terms on
-// full vectors of kept pairs. Sums over b are kept per lane and added at the end, so the bits
+// full vectors of kept pairs. What a pair reads of b is copied, before the pass, into records of
+// four doubles per particle, so that a neighbour is one load (src/fluid/vector_pair_pass-inl.hpp). Sums over b are kept per lane and added at the end, so the bits
 // depend on the lane count (the instruction set), not on the thread count.
 #include <string>
 
