@@ -9,7 +9,7 @@
 // neighbours' positions, measures r_ab and keeps, packed, the pairs inside the support (a Verlet
 // list with a skin of 0.8 h lists about twice as many); the second computes the pair terms on
 // full vectors of kept pairs. What a pair reads of b is copied, before the pass, into records of
-// four doubles per particle, so that a neighbour is one load (src/fluid/vector_pair_pass-inl.hpp). Sums over b are kept per lane and added at the end, so the bits
+// four doubles per particle, so that a neighbour is one load (src/fluid/vector_lanes-inl.hpp). Sums over b are kept per lane and added at the end, so the bits
 // depend on the lane count (the instruction set), not on the thread count.
 #include <string>
 
