@@ -59,6 +59,7 @@ add_library(impulse
   src/scene/load_viscosity.cpp
   src/scene/load_output.cpp
   src/scene/geometry.cpp
+  src/scene/lattice.cpp
   src/scene/expression.cpp
   src/output/vtk_writer.cpp
   src/output/progress.cpp

@@ -28,5 +28,7 @@ void read_checkpoint_file(Simulation<Dim>& simulation, const std::string& path) 
 
 template void write_checkpoint_file<2>(Simulation<2>&, const std::string&);
 template void read_checkpoint_file<2>(Simulation<2>&, const std::string&);
+template void write_checkpoint_file<3>(Simulation<3>&, const std::string&);
+template void read_checkpoint_file<3>(Simulation<3>&, const std::string&);
 
 }  // namespace impulse

@@ -107,8 +107,8 @@ RunSummary run(Simulation<Dim>& sim, const RunOptions& options, std::ostream& lo
   return summary;
 }
 
-// The output series (and so the run) are 2D: body frames, the free surface and the probes are.
 template RunSummary run(Simulation<2>&, const RunOptions&, std::ostream&);
+template RunSummary run(Simulation<3>&, const RunOptions&, std::ostream&);
 
 void print_report(const RunSummary& s, const PassTimers& timers, std::ostream& out) {
   char line[200];

@@ -51,9 +51,8 @@ double Simulation<Dim>::initial_time_step_estimate() const {
 template <int Dim>
 std::size_t Simulation<Dim>::fluid_inside_walls() const {
   const auto& p = state_.particles;
-  if constexpr (Dim == 2)
-    return boundaries::fluid_inside_walls(settings_.walls, settings_.particle_spacing, p.position, p.kind);
-  return 0;
+  return boundaries::fluid_inside_walls<Dim>(settings_.walls, settings_.periodic, settings_.particle_spacing,
+                                             p.position, p.kind);
 }
 
 template <int Dim>

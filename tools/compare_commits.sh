@@ -51,12 +51,24 @@ echo "$steps steps of every shipped scene on $threads thread(s)"
 differ=0
 for scene in scenes/*.json; do
   name=$(basename "$scene" .json)
+  failed=""
   for side in old new; do
     bin=${side}_bin
     rm -rf "$work/out-$side/$name"
     OMP_NUM_THREADS=$threads "${!bin}" run "$scene" --threads "$threads" --max-steps "$steps" --quiet \
-      --out "$work/out-$side/$name" > "$work/out-$side-$name.log" 2>&1 || echo "$name: the $side build failed (see $work/out-$side-$name.log)"
+      --out "$work/out-$side/$name" > "$work/out-$side-$name.log" 2>&1 || failed="$failed $side"
   done
+  # A scene the old build refuses as input (exit code 2: e.g. one of a newer feature) has
+  # nothing to compare with; any other failure is a difference.
+  if [ "$failed" = " old" ] && grep -q "impulse: error:" "$work/out-old-$name.log"; then
+    printf '%-34s new: the old build refuses it (%s)\n' "$name" "$(grep -m1 'impulse: error:' "$work/out-old-$name.log" | cut -c1-80)"
+    continue
+  fi
+  if [ -n "$failed" ]; then
+    printf '%-34s DIFFERS: the%s build failed (see %s)\n' "$name" "$failed" "$work/out-<side>-$name.log"
+    differ=1
+    continue
+  fi
   files=$(cd "$work/out-old/$name" && find . -type f ! -name '*.bin' | sort)
   count=0 bad=""
   for f in $files; do

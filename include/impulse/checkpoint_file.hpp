@@ -18,5 +18,7 @@ void read_checkpoint_file(Simulation<Dim>& simulation, const std::string& path);
 
 extern template void write_checkpoint_file<2>(Simulation<2>&, const std::string&);
 extern template void read_checkpoint_file<2>(Simulation<2>&, const std::string&);
+extern template void write_checkpoint_file<3>(Simulation<3>&, const std::string&);
+extern template void read_checkpoint_file<3>(Simulation<3>&, const std::string&);
 
 }  // namespace impulse

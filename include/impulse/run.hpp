@@ -45,6 +45,7 @@ struct RunSummary {
 template <int Dim>
 RunSummary run(Simulation<Dim>& simulation, const RunOptions& options, std::ostream& log);
 extern template RunSummary run(Simulation<2>&, const RunOptions&, std::ostream&);
+extern template RunSummary run(Simulation<3>&, const RunOptions&, std::ostream&);
 
 // The end-of-run report: wall time, steps, throughput, time per pass.
 void print_report(const RunSummary& summary, const PassTimers& timers, std::ostream& out);

@@ -6,6 +6,7 @@
 #include <span>
 
 #include "impulse/scene/geometry.hpp"
+#include "impulse/scene/lattice.hpp"
 
 namespace impulse::bodies {
 

@@ -7,6 +7,8 @@
 #include <csignal>
 #include <cstdio>
 #include <iostream>
+#include <string>
+#include <variant>
 
 #include "impulse/errors.hpp"
 #include "impulse/run.hpp"
@@ -26,15 +28,18 @@ extern "C" void request_stop(int) {
   std::signal(SIGINT, SIG_DFL);
 }
 
-void print_check(const impulse::Simulation<2>& sim) {
+template <int Dim>
+void print_check(const impulse::Simulation<Dim>& sim) {
   const auto& s = sim.settings();
   const auto& p = sim.particles();
   const std::size_t fluid = p.count(impulse::Kind::fluid);
   const std::size_t walls = p.count(impulse::Kind::wall);
   const std::size_t body_particles = p.count(impulse::Kind::body);
-  // Per particle: SoA state, rates, the start-of-step snapshot; plus ~40 neighbour entries.
-  const double bytes_per_particle = 2 * 16 + 4 * 8 + 8 + 8 + 1 + 8 + 16 + 16 + 8 + 40 * 4 + 8;
-  std::printf("scene        %s (%s)\n", s.name.c_str(), s.file.c_str());
+  // Per particle: SoA state, rates, the start-of-step snapshot; plus the neighbour entries
+  // (about 40 in 2D and 120 in 3D at the default h/dp).
+  constexpr double vector = 8.0 * Dim, neighbours = Dim == 2 ? 40 : 120;
+  const double bytes_per_particle = 2 * vector + 4 * 8 + 8 + 8 + 1 + 8 + 2 * vector + 8 + neighbours * 4 + 8;
+  std::printf("scene        %s (%s), %dD\n", s.name.c_str(), s.file.c_str(), Dim);
   if (body_particles == 0)
     std::printf("particles    %zu fluid, %zu wall, %zu total\n", fluid, walls, p.size());
   else
@@ -52,18 +57,18 @@ void print_check(const impulse::Simulation<2>& sim) {
   const std::string viscosity(impulse::options::viscosity_model.key_of(s.viscosity));
   const auto& correction = impulse::options::correction.choice_of(s.correction);
   const std::string corrected = std::string(correction.key) + " (" + std::string(correction.description) + ")";
-  std::printf("viscosity    %s, correction %s%s\n", viscosity.c_str(), corrected.c_str(),
-              s.periodic[0] || s.periodic[1] ? (s.periodic[0] && s.periodic[1] ? ", periodic in x and y"
-                                                : s.periodic[0]                ? ", periodic in x"
-                                                                               : ", periodic in y")
-                                             : "");
+  std::string periodic;
+  for (int d = 0; d < Dim; ++d)
+    if (s.periodic[d]) periodic += std::string(periodic.empty() ? ", periodic in " : " and ") + "xyz"[d];
+  std::printf("viscosity    %s, correction %s%s\n", viscosity.c_str(), corrected.c_str(), periodic.c_str());
   std::printf("dt estimate  %.6g s (first step), end time %.6g s, about %.3g steps\n", sim.initial_time_step_estimate(),
               s.end_time, s.end_time / sim.initial_time_step_estimate());
   std::printf("memory       about %.1f MiB\n", bytes_per_particle * static_cast<double>(p.size()) / 1048576.0);
 }
 
 // The passes the run will execute, with the variant the scene compiled into each.
-void print_pipeline(const impulse::Simulation<2>& sim) {
+template <int Dim>
+void print_pipeline(const impulse::Simulation<Dim>& sim) {
   std::printf("pipeline     (per step, in order; then at output times)\n");
   auto print = [](const std::vector<impulse::PipelinePass>& passes) {
     for (const auto& p : passes) {
@@ -73,6 +78,39 @@ void print_pipeline(const impulse::Simulation<2>& sim) {
   };
   print(sim.pipeline());
   print(impulse::output_pipeline(sim.settings().output));
+}
+
+// What the command line asked for, beside the scene.
+struct Command {
+  std::string scene_file;
+  bool check = false;          // impulse check: print, do not run
+  bool show_pipeline = false;  // impulse run --print-pipeline
+  impulse::RunOptions options;
+};
+
+// Checks or runs a scene of either dimension; the exit code.
+template <int Dim>
+int execute(const impulse::Settings<Dim>& settings, const Command& command) {
+  impulse::Simulation<Dim> sim(settings);
+  if (command.check) {
+    print_check(sim);
+    print_pipeline(sim);
+    return 0;
+  }
+  if (command.show_pipeline) print_pipeline(sim);
+  std::signal(SIGINT, request_stop);
+  std::cerr << "impulse: " << settings.name << ", " << sim.particles().size() << " particles, " << omp_get_max_threads()
+            << " thread(s)\n";
+  const auto summary = impulse::run(sim, command.options, std::cerr);
+  impulse::print_report(summary, sim.timers(), std::cerr);
+  std::cerr << "output: " << summary.output_directory << "/fluid.pvd (open in ParaView)\n";
+  if (summary.interrupted) {
+    std::cerr << "impulse: interrupted at t = " << summary.simulated_time << " s; continue with: impulse run "
+              << command.scene_file << " --out " << summary.output_directory << " --restart " << summary.checkpoint_file
+              << " (and the same --set options)\n";
+    return 130;
+  }
+  return 0;
 }
 
 }  // namespace
@@ -111,34 +149,18 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   try {
     if (threads > 0) omp_set_num_threads(threads);
-    const auto settings = impulse::load_scene(scene_file, overrides);
-    impulse::Simulation<2> sim(settings);
-    if (check->parsed()) {
-      print_check(sim);
-      print_pipeline(sim);
-      return 0;
-    }
-    if (show_pipeline) print_pipeline(sim);
-    impulse::RunOptions options;
-    options.output_directory = output_directory;
-    options.quiet = quiet;
-    options.max_steps = max_steps;
-    options.checkpoint_every = checkpoint_every;
-    options.restart_from = restart_from;
-    options.stop_requested = &stop_requested;
-    std::signal(SIGINT, request_stop);
-    std::cerr << "impulse: " << settings.name << ", " << sim.particles().size() << " particles, "
-              << omp_get_max_threads() << " thread(s)\n";
-    const auto summary = impulse::run(sim, options, std::cerr);
-    impulse::print_report(summary, sim.timers(), std::cerr);
-    std::cerr << "output: " << summary.output_directory << "/fluid.pvd (open in ParaView)\n";
-    if (summary.interrupted) {
-      std::cerr << "impulse: interrupted at t = " << summary.simulated_time << " s; continue with: impulse run "
-                << scene_file << " --out " << summary.output_directory << " --restart " << summary.checkpoint_file
-                << " (and the same --set options)\n";
-      return 130;
-    }
-    return 0;
+    Command command;
+    command.scene_file = scene_file;
+    command.check = check->parsed();
+    command.show_pipeline = show_pipeline;
+    command.options.output_directory = output_directory;
+    command.options.quiet = quiet;
+    command.options.max_steps = max_steps;
+    command.options.checkpoint_every = checkpoint_every;
+    command.options.restart_from = restart_from;
+    command.options.stop_requested = &stop_requested;
+    return std::visit([&](const auto& settings) { return execute(settings, command); },
+                      impulse::load_any_scene(scene_file, overrides));
   } catch (const impulse::InputError& e) {
     std::cerr << "impulse: error: " << e.what() << '\n';
     return 2;

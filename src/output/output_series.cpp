@@ -107,6 +107,11 @@ OutputSeries<Dim>::OutputSeries(const std::string& directory, const Settings<Dim
 
 template <int Dim>
 void OutputSeries<Dim>::measure(Simulation<Dim>& sim) {
+  if constexpr (Dim == 2) measure_2d(sim);
+}
+
+template <int Dim>
+void OutputSeries<Dim>::measure_2d(Simulation<2>& sim) {
   const double t = sim.time();
   const bool profile = profile_times_.due(t), gauge = gauge_times_.due(t), grid = grid_times_.due(t);
   const bool probe = probe_times_.due(t);
@@ -147,7 +152,8 @@ void OutputSeries<Dim>::write(Simulation<Dim>& sim) {
     write_particles_vtp(directory_ + "/" + name, sim.particles(), Kind::wall, settings_);
     boundary_.add(sim.time(), name);
   }
-  for (std::size_t b = 0; b < body_series_.size(); ++b) write_body(sim, b);
+  if constexpr (Dim == 2)
+    for (std::size_t b = 0; b < body_series_.size(); ++b) write_body(sim, b);
   diagnostics_.write(
       {sim.time(), sim.last_time_step(), sim.step_count(), sim.particles().size(), sim.removed_particles(),
        sim.correction_fallbacks(),
@@ -158,7 +164,7 @@ void OutputSeries<Dim>::write(Simulation<Dim>& sim) {
 
 // bodies/<name>.csv, and bodies/<name>_NNNNNN.vtp (particles) and _outline_NNNNNN.vtp.
 template <int Dim>
-void OutputSeries<Dim>::write_body(Simulation<Dim>& sim, std::size_t b) {
+void OutputSeries<Dim>::write_body(Simulation<2>& sim, std::size_t b) {
   const auto& body = sim.bodies()[b];
   auto& series = body_series_[b];
   series.csv.write(sim.time(), body);
@@ -199,5 +205,6 @@ void OutputSeries<Dim>::write_vorticity_grid(double time, const diagnostics::Flu
 }
 
 template class OutputSeries<2>;
+template class OutputSeries<3>;
 
 }  // namespace impulse::output

@@ -181,6 +181,8 @@ void write_particles_vtp(const std::string& path, const ParticleSet<Dim>& p, Kin
 
 template void write_particles_vtp<2>(const std::string&, const ParticleSet<2>&, Kind, const OutputSettings&,
                                      std::span<const double>, IdRange, std::size_t);
+template void write_particles_vtp<3>(const std::string&, const ParticleSet<3>&, Kind, const OutputSettings&,
+                                     std::span<const double>, IdRange, std::size_t);
 
 void write_outline_vtp(const std::string& path, std::span<const Vec<2>> outline, Compression compression) {
   vtkNew<vtkPoints> points;

@@ -27,7 +27,7 @@ Shape read_shape(JsonObject& o, const Settings<2>& s) {
   Shape shape;
   std::vector<Vec<2>> corners;
   if (o.has("box")) {
-    const Box<2> box = read_box(o, "box");
+    const Box<2> box = read_box<2>(o, "box");
     shape.type = Shape::Type::box;
     shape.min = box.min;
     shape.max = box.max;
@@ -223,6 +223,13 @@ BodyLoadsOutput read_loads(JsonObject& o, const Shape& shape, const Settings<2>&
 
 }  // namespace
 
+template <>
+void read_bodies(JsonObject& root, Settings<3>& s) {
+  if (root.has("bodies") && root.at("bodies") != json::array())
+    throw InputError(s.file, root.path_of("bodies"), "rigid bodies are 2D so far; a 3D scene cannot have them");
+}
+
+template <>
 void read_bodies(JsonObject& root, Settings<2>& s) {
   if (!root.has("bodies")) return;
   const json& list = root.at("bodies");

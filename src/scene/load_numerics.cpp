@@ -7,7 +7,17 @@
 
 namespace impulse::scene {
 
-void read_kernel(JsonObject& root, Settings<2>& s) {
+namespace {
+
+template <int Dim>
+std::string axis_names() {
+  return Dim == 2 ? "\"x\", \"y\"" : "\"x\", \"y\", \"z\"";
+}
+
+}  // namespace
+
+template <int Dim>
+void read_kernel(JsonObject& root, Settings<Dim>& s) {
   s.kernel = read_option(root, options::kernel);
   s.particle_spacing = root.positive("particle_spacing");
   s.smoothing_length_ratio = root.positive("smoothing_length_ratio", 1.3);
@@ -16,7 +26,8 @@ void read_kernel(JsonObject& root, Settings<2>& s) {
               "expected h/dp in [0.9, 3], found " + describe(root.at("smoothing_length_ratio")));
 }
 
-void read_limits(JsonObject& root, Settings<2>& s) {
+template <int Dim>
+void read_limits(JsonObject& root, Settings<Dim>& s) {
   if (!root.has("limits")) return;
   JsonObject l = root.object("limits");
   s.density_band = l.positive("density_band", 0.1);
@@ -30,20 +41,22 @@ void read_limits(JsonObject& root, Settings<2>& s) {
   l.finish();
 }
 
-// "periodic": ["x"] or ["x", "y"]: the period is the domain; it must hold a whole number of
+// "periodic": a list of axis names ("x", "y", and "z" in 3D): the period is the domain; it must hold a whole number of
 // particle spacings and at least three neighbour reaches: the minimum image needs the reach
 // below half the period, and the cell grid wraps an axis only with at least five cells of half a reach.
-void read_periodic(JsonObject& root, Settings<2>& s) {
+template <int Dim>
+void read_periodic(JsonObject& root, Settings<Dim>& s) {
   if (!root.has("periodic")) return;
   const json& axes = root.at("periodic");
   const std::string path = root.path_of("periodic");
   if (!axes.is_array())
-    throw InputError(s.file, path, "expected an array of axis names (\"x\", \"y\"), found " + describe(axes));
+    throw InputError(s.file, path,
+                     "expected an array of axis names (" + axis_names<Dim>() + "), found " + describe(axes));
   for (std::size_t k = 0; k < axes.size(); ++k) {
     const std::string name = axes[k].is_string() ? axes[k].get<std::string>() : "";
-    const int d = name == "x" ? 0 : name == "y" ? 1 : -1;
+    const int d = name == "x" ? 0 : name == "y" ? 1 : name == "z" && Dim == 3 ? 2 : -1;
     const std::string at = path + "/" + std::to_string(k);
-    if (d < 0) throw InputError(s.file, at, "expected \"x\" or \"y\", found " + describe(axes[k]));
+    if (d < 0) throw InputError(s.file, at, "expected one of " + axis_names<Dim>() + ", found " + describe(axes[k]));
     const double length = s.domain.max[d] - s.domain.min[d];
     const double cells = length / s.particle_spacing;
     if (std::abs(cells - std::round(cells)) > 1e-6 * cells)
@@ -60,7 +73,8 @@ void read_periodic(JsonObject& root, Settings<2>& s) {
   }
 }
 
-void read_density_filter(JsonObject& root, Settings<2>& s) {
+template <int Dim>
+void read_density_filter(JsonObject& root, Settings<Dim>& s) {
   if (!root.has("density_filter")) return;
   JsonObject f = root.object("density_filter");
   s.density_filter = read_option(f, options::density_filter);
@@ -72,7 +86,8 @@ void read_density_filter(JsonObject& root, Settings<2>& s) {
   f.finish();
 }
 
-void read_time(JsonObject& root, Settings<2>& s) {
+template <int Dim>
+void read_time(JsonObject& root, Settings<Dim>& s) {
   JsonObject t = root.object("time");
   s.integrator = read_option(t, options::integrator);
   s.cfl = t.positive("cfl", 0.2);
@@ -84,15 +99,32 @@ void read_time(JsonObject& root, Settings<2>& s) {
   t.finish();
 }
 
-void read_boundary_pressure(JsonObject& root, Settings<2>& s) {
+template <int Dim>
+void read_boundary_pressure(JsonObject& root, Settings<Dim>& s) {
   s.boundary_pressure = read_option(root, options::boundary_pressure);
 }
 
-void read_particle_shifting(JsonObject& root, Settings<2>& s) {
+template <int Dim>
+void read_particle_shifting(JsonObject& root, Settings<Dim>& s) {
   if (!root.has("particle_shifting")) return;
   JsonObject shifting = root.object("particle_shifting");
   s.particle_shifting = shifting.positive("coefficient", 2.0);
   shifting.finish();
 }
+
+template void read_kernel(JsonObject&, Settings<2>&);
+template void read_kernel(JsonObject&, Settings<3>&);
+template void read_limits(JsonObject&, Settings<2>&);
+template void read_limits(JsonObject&, Settings<3>&);
+template void read_periodic(JsonObject&, Settings<2>&);
+template void read_periodic(JsonObject&, Settings<3>&);
+template void read_density_filter(JsonObject&, Settings<2>&);
+template void read_density_filter(JsonObject&, Settings<3>&);
+template void read_time(JsonObject&, Settings<2>&);
+template void read_time(JsonObject&, Settings<3>&);
+template void read_boundary_pressure(JsonObject&, Settings<2>&);
+template void read_boundary_pressure(JsonObject&, Settings<3>&);
+template void read_particle_shifting(JsonObject&, Settings<2>&);
+template void read_particle_shifting(JsonObject&, Settings<3>&);
 
 }  // namespace impulse::scene

@@ -5,7 +5,8 @@
 
 namespace impulse::scene {
 
-void read_output(JsonObject& root, Settings<2>& s) {
+template <int Dim>
+void read_output(JsonObject& root, Settings<Dim>& s) {
   JsonObject o = root.object("output");
   s.output.directory = o.string("directory");
   if (s.output.directory.empty()) o.fail("directory", "expected a directory name, found an empty string");
@@ -35,49 +36,58 @@ void read_output(JsonObject& root, Settings<2>& s) {
     if (!b.is_boolean()) o.fail("boundaries", "expected true or false, found " + describe(b));
     s.output.write_boundaries = b.get<bool>();
   }
-  if (o.has("free_surface")) {
-    JsonObject f = o.object("free_surface");
-    FreeSurfaceOutput surface;
-    if (f.has("profile_times")) surface.profile_times = read_ascending_times(f, "profile_times");
-    surface.profile_from = f.number("profile_from", s.domain.min.x());
-    surface.profile_to = f.number("profile_to", s.domain.max.x());
-    if (!(surface.profile_to > surface.profile_from))
-      f.fail("profile_to", "expected profile_to > profile_from (" + std::to_string(surface.profile_from) +
-                               " m), found " + std::to_string(surface.profile_to) + " m");
-    surface.profile_spacing = f.positive("profile_spacing", 0.5 * s.particle_spacing);
-    if (f.has("gauges")) surface.gauges = read_numbers(f.at("gauges"), f.path_of("gauges"), s.file);
-    surface.gauge_interval = f.positive("gauge_interval", s.output.interval);
-    if (surface.profile_times.empty() && surface.gauges.empty())
-      throw InputError(s.file, f.path(), "expected \"profile_times\" or \"gauges\" (or both), found neither");
-    f.finish();
-    s.output.free_surface = surface;
+  if constexpr (Dim == 3) {
+    // The fluid sampler behind these measurements is 2D so far.
+    for (const char* key : {"free_surface", "vorticity_grid", "pressure_probes", "still_water_level"})
+      if (o.has(key)) o.fail(key, "this measurement is 2D only so far; a 3D scene cannot ask for it");
+  } else {
+    if (o.has("free_surface")) {
+      JsonObject f = o.object("free_surface");
+      FreeSurfaceOutput surface;
+      if (f.has("profile_times")) surface.profile_times = read_ascending_times(f, "profile_times");
+      surface.profile_from = f.number("profile_from", s.domain.min.x());
+      surface.profile_to = f.number("profile_to", s.domain.max.x());
+      if (!(surface.profile_to > surface.profile_from))
+        f.fail("profile_to", "expected profile_to > profile_from (" + std::to_string(surface.profile_from) +
+                                 " m), found " + std::to_string(surface.profile_to) + " m");
+      surface.profile_spacing = f.positive("profile_spacing", 0.5 * s.particle_spacing);
+      if (f.has("gauges")) surface.gauges = read_numbers(f.at("gauges"), f.path_of("gauges"), s.file);
+      surface.gauge_interval = f.positive("gauge_interval", s.output.interval);
+      if (surface.profile_times.empty() && surface.gauges.empty())
+        throw InputError(s.file, f.path(), "expected \"profile_times\" or \"gauges\" (or both), found neither");
+      f.finish();
+      s.output.free_surface = surface;
+    }
+    if (o.has("vorticity_grid")) {
+      JsonObject g = o.object("vorticity_grid");
+      VorticityGridOutput grid;
+      grid.times = read_ascending_times(g, "times");
+      const Box<2> box = g.has("box") ? read_box<2>(g, "box") : s.domain;
+      grid.min = box.min;
+      grid.max = box.max;
+      grid.spacing = g.positive("spacing", s.particle_spacing);
+      if ((grid.max - grid.min).maxCoeff() / grid.spacing > 20000.0)
+        g.fail("spacing", "expected at most 20000 grid nodes along an axis, found spacing " +
+                              describe(g.raw().value("spacing", json(grid.spacing))));
+      g.finish();
+      s.output.vorticity_grid = grid;
+    }
+    if (o.has("pressure_probes")) {
+      JsonObject p = o.object("pressure_probes");
+      PressureProbesOutput probes;
+      probes.points = as_points<2>(p.at("points"), p.path_of("points"), s.file, 1);
+      probes.interval = p.positive("interval", s.output.interval);
+      p.finish();
+      s.output.pressure_probes = probes;
+    }
+    if (o.has("still_water_level")) s.output.still_water_level = o.number("still_water_level");
   }
-  if (o.has("vorticity_grid")) {
-    JsonObject g = o.object("vorticity_grid");
-    VorticityGridOutput grid;
-    grid.times = read_ascending_times(g, "times");
-    const Box<2> box = g.has("box") ? read_box(g, "box") : s.domain;
-    grid.min = box.min;
-    grid.max = box.max;
-    grid.spacing = g.positive("spacing", s.particle_spacing);
-    if ((grid.max - grid.min).maxCoeff() / grid.spacing > 20000.0)
-      g.fail("spacing", "expected at most 20000 grid nodes along an axis, found spacing " +
-                            describe(g.raw().value("spacing", json(grid.spacing))));
-    g.finish();
-    s.output.vorticity_grid = grid;
-  }
-  if (o.has("pressure_probes")) {
-    JsonObject p = o.object("pressure_probes");
-    PressureProbesOutput probes;
-    probes.points = as_points<2>(p.at("points"), p.path_of("points"), s.file, 1);
-    probes.interval = p.positive("interval", s.output.interval);
-    p.finish();
-    s.output.pressure_probes = probes;
-  }
-  if (o.has("still_water_level")) s.output.still_water_level = o.number("still_water_level");
   o.finish();
   for (auto& [name, loads] : s.output.body_loads)  // read with the bodies, before the frames' interval
     if (loads.sensor_interval == 0.0) loads.sensor_interval = s.output.interval;
 }
+
+template void read_output(JsonObject&, Settings<2>&);
+template void read_output(JsonObject&, Settings<3>&);
 
 }  // namespace impulse::scene

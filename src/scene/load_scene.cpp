@@ -8,6 +8,7 @@
 
 #include "impulse/scene/geometry.hpp"
 #include "impulse/scene/json_reader.hpp"
+#include "impulse/scene/lattice.hpp"
 #include "impulse/scene/load_bodies.hpp"
 #include "impulse/scene/load_numerics.hpp"
 #include "impulse/scene/load_output.hpp"
@@ -26,11 +27,24 @@ using scene::read_formula;
 
 namespace {
 
-constexpr int Dim = 2;
+// "[ax, ay]" in 2D, "[ax, ay, az]" in 3D: how a message writes a vector the scene gives.
+template <int Dim>
+std::string vector_form(const std::string& a, const std::string& b, const std::string& c) {
+  return Dim == 2 ? "[" + a + ", " + b + "]" : "[" + a + ", " + b + ", " + c + "]";
+}
 
+template <int Dim>
+std::string formula_variables() {
+  return Dim == 2 ? "x and y" : "x, y and z";
+}
+
+template <int Dim>
 void read_fluid_properties(JsonObject& root, Settings<Dim>& s) {
-  s.gravity = root.has("gravity") ? scene::as_vector<Dim>(root.at("gravity"), root.path_of("gravity"), root.file())
-                                  : Vec<Dim>(0.0, -9.81);
+  // y is up by default, in 3D as in 2D.
+  Vec<Dim> down = Vec<Dim>::Zero();
+  down[1] = -9.81;
+  s.gravity =
+      root.has("gravity") ? scene::as_vector<Dim>(root.at("gravity"), root.path_of("gravity"), root.file()) : down;
   if (root.has("body_force")) {
     JsonObject o = root.object("body_force");
     std::map<std::string, double> constants;
@@ -38,10 +52,12 @@ void read_fluid_properties(JsonObject& root, Settings<Dim>& s) {
     const json& components = o.at("acceleration");
     if (!components.is_array() || components.size() != Dim)
       throw InputError(s.file, o.path_of("acceleration"),
-                       "expected [ax, ay], each a formula of x and y, found " + describe(components));
+                       "expected " + vector_form<Dim>("ax", "ay", "az") + ", each a formula of " +
+                           formula_variables<Dim>() + ", found " + describe(components));
     for (int d = 0; d < Dim; ++d)
-      s.body_force[d] = read_formula(components[static_cast<std::size_t>(d)],
-                                     o.path_of("acceleration") + "/" + std::to_string(d), s.file, constants);
+      s.body_force[d] =
+          read_formula(components[static_cast<std::size_t>(d)], o.path_of("acceleration") + "/" + std::to_string(d),
+                       s.file, constants, scene::coordinate_names<Dim>());
     o.finish();
   }
   JsonObject props = root.object("fluid_properties");
@@ -66,22 +82,28 @@ void read_fluid_properties(JsonObject& root, Settings<Dim>& s) {
   props.finish();
 }
 
-// [u, v] with each component a number or a formula of x and y (m/s).
+// [u, v] (3D: [u, v, w]) with each component a number or a formula of the position (m/s).
+template <int Dim>
 void read_velocity(const json& value, const std::string& path, const std::string& file,
                    const std::map<std::string, double>& constants, FluidRegion<Dim>& region) {
   if (!value.is_array() || value.size() != Dim)
-    throw InputError(file, path, "expected [u, v], each a number or a formula of x and y, found " + describe(value));
+    throw InputError(file, path,
+                     "expected " + vector_form<Dim>("u", "v", "w") + ", each a number or a formula of " +
+                         formula_variables<Dim>() + ", found " + describe(value));
   for (int d = 0; d < Dim; ++d) {
     const json& c = value[static_cast<std::size_t>(d)];
     const std::string at = path + "/" + std::to_string(d);
     if (c.is_number())
       region.velocity[d] = scene::as_number(c, at, file);
     else
-      region.velocity_formula[d] = read_formula(c, at, file, constants);
+      region.velocity_formula[d] = read_formula(c, at, file, constants, scene::coordinate_names<Dim>());
   }
 }
 
+// Regions: boxes, circles (3D: spheres) and, in 2D, polygons.
+template <int Dim>
 void read_fluid(JsonObject& root, Settings<Dim>& s) {
+  const std::string round = Dim == 2 ? "circle" : "sphere";
   const json& list = root.at("fluid");
   const std::string path = root.path_of("fluid");
   if (!list.is_array() || list.empty())
@@ -90,22 +112,25 @@ void read_fluid(JsonObject& root, Settings<Dim>& s) {
     JsonObject o(list[k], path + "/" + std::to_string(k), s.file);
     FluidRegion<Dim> region;
     region.json_path = o.path();
-    if (int(o.has("box")) + int(o.has("polygon")) + int(o.has("circle")) != 1)
+    const bool polygon = Dim == 2 && o.has("polygon");
+    if (int(o.has("box")) + int(polygon) + int(o.has(round)) != 1)
       throw InputError(s.file, o.path(),
-                       "expected exactly one of \"box\", \"circle\" or \"polygon\", found " + describe(list[k]));
-    if (o.has("circle")) {
-      JsonObject c = o.object("circle");
+                       Dim == 2
+                           ? "expected exactly one of \"box\", \"circle\" or \"polygon\", found " + describe(list[k])
+                           : "expected exactly one of \"box\" or \"sphere\", found " + describe(list[k]));
+    if (o.has(round)) {
+      JsonObject c = o.object(round);
       region.circle =
           Circle<Dim>{scene::as_vector<Dim>(c.at("center"), c.path_of("center"), s.file), c.positive("radius")};
       c.finish();
       const Vec<Dim> r = Vec<Dim>::Constant(region.circle->radius);
       if (!s.domain.contains(region.circle->center - r) || !s.domain.contains(region.circle->center + r))
-        throw InputError(s.file, o.path_of("circle"), "fluid region lies (partly) outside the domain");
+        throw InputError(s.file, o.path_of(round), "fluid region lies (partly) outside the domain");
     } else if (o.has("box")) {
-      region.box = read_box(o, "box");
+      region.box = read_box<Dim>(o, "box");
       if (!s.domain.contains(region.box->min) || !s.domain.contains(region.box->max))
         throw InputError(s.file, o.path_of("box"), "fluid region lies (partly) outside the domain");
-    } else {
+    } else if constexpr (Dim == 2) {
       region.polygon = scene::as_points<Dim>(o.at("polygon"), o.path_of("polygon"), s.file, 3);
       for (std::size_t v = 0; v < region.polygon.size(); ++v)
         if (!s.domain.contains(region.polygon[v]))
@@ -116,12 +141,16 @@ void read_fluid(JsonObject& root, Settings<Dim>& s) {
     std::map<std::string, double> constants;
     if (o.has("constants")) constants = read_constants(o.object("constants"));
     if (o.has("velocity")) read_velocity(o.at("velocity"), o.path_of("velocity"), s.file, constants, region);
-    if (o.has("pressure")) region.pressure_formula = read_formula(o, "pressure", constants);
+    if (o.has("pressure"))
+      region.pressure_formula = read_formula(o, "pressure", constants, scene::coordinate_names<Dim>());
     o.finish();
     s.fluid.push_back(std::move(region));
   }
 }
 
+// Tanks (a floor at the lowest y and side walls, open at the top) and, in 2D, polylines. Along a
+// periodic axis a tank has no side walls and spans the domain, so its floor closes on itself.
+template <int Dim>
 void read_walls(JsonObject& root, Settings<Dim>& s) {
   if (!root.has("walls")) return;
   const json& list = root.at("walls");
@@ -131,16 +160,28 @@ void read_walls(JsonObject& root, Settings<Dim>& s) {
     JsonObject o(list[k], path + "/" + std::to_string(k), s.file);
     WallSpec<Dim> wall;
     wall.json_path = o.path();
-    if (o.has("tank") == o.has("polyline"))
+    const bool polyline = Dim == 2 && o.has("polyline");
+    if (o.has("tank") == polyline)
       throw InputError(s.file, o.path(),
-                       "expected exactly one of \"tank\" or \"polyline\", found " + describe(list[k]));
+                       Dim == 2 ? "expected exactly one of \"tank\" or \"polyline\", found " + describe(list[k])
+                                : "expected a \"tank\" (walls from meshes are to come), found " + describe(list[k]));
     if (o.has("tank")) {
-      wall.tank = read_box(o, "tank");
-      if (s.periodic[0] || s.periodic[1])
-        throw InputError(s.file, o.path_of("tank"),
-                         "a tank has side walls, which a periodic domain cannot have; "
-                         "use polylines for the walls");
-    } else {
+      wall.tank = read_box<Dim>(o, "tank");
+      if (s.periodic[1])
+        throw InputError(s.file, o.path_of("tank"), "a tank has a floor across y, which cannot be periodic");
+      for (int d = 0; d < Dim; ++d) {
+        const double tolerance = 1e-9 * s.particle_spacing;
+        const bool spans = std::abs(wall.tank->min[d] - s.domain.min[d]) <= tolerance &&
+                           std::abs(wall.tank->max[d] - s.domain.max[d]) <= tolerance;
+        if (s.periodic[d] && !spans)
+          throw InputError(s.file, o.path_of("tank"),
+                           std::string("along the periodic axis ") + "xyz"[d] +
+                               " a tank has no side walls and must span the domain (" +
+                               std::to_string(s.domain.min[d]) + " to " + std::to_string(s.domain.max[d]) +
+                               " m), found " + std::to_string(wall.tank->min[d]) + " to " +
+                               std::to_string(wall.tank->max[d]) + " m");
+      }
+    } else if constexpr (Dim == 2) {
       wall.polyline = scene::as_points<Dim>(o.at("polyline"), o.path_of("polyline"), s.file, 2);
       wall.solid_on_right = scene::read_option(o, options::solid_side);
     }
@@ -152,15 +193,26 @@ void read_walls(JsonObject& root, Settings<Dim>& s) {
 
 }  // namespace
 
-Settings<2> parse_scene(const json& scene, const std::string& file) {
+int scene_dimension(const json& scene, const std::string& file) {
+  if (!scene.is_object()) throw InputError(file, "", "expected a JSON object, found " + describe(scene));
+  const json& value = scene.value("dimension", json(2));
+  if (value != json(2) && value != json(3))
+    throw InputError(file, "/dimension", "expected 2 or 3, found " + describe(value));
+  return value.get<int>();
+}
+
+template <int Dim>
+Settings<Dim> parse_scene(const json& scene, const std::string& file) {
+  if (const int dimension = scene_dimension(scene, file); dimension != Dim)
+    throw InputError(file, "/dimension",
+                     "expected a " + std::to_string(Dim) + "D scene here, found " + std::to_string(dimension));
   Settings<Dim> s;
   s.file = file;
   JsonObject root(scene, "", file);
   s.name = root.string("name", "scene");
   s.description = root.string("description", "");
-  const int dimension = root.integer("dimension", 2, 2, 3);
-  if (dimension != 2) root.fail("dimension", "only 2D scenes are supported so far, found 3");
-  s.domain = read_box(root, "domain");
+  root.has("dimension");  // read above
+  s.domain = read_box<Dim>(root, "domain");
   scene::read_kernel(root, s);
   scene::read_limits(root, s);
   scene::read_periodic(root, s);
@@ -180,18 +232,21 @@ Settings<2> parse_scene(const json& scene, const std::string& file) {
   // making them: a typo in dp must be an error, not an exhausted machine.
   constexpr double particle_limit = 2e8;
   const Vec<Dim> extent = s.domain.max - s.domain.min;
-  if (extent.prod() / (s.particle_spacing * s.particle_spacing) > particle_limit)
+  const double dp = s.particle_spacing;
+  if (extent.prod() / std::pow(dp, Dim) > particle_limit)
     throw InputError(file, "/particle_spacing",
                      "the domain would hold more than 2e8 fluid particles at particle_spacing = " +
                          scene.at("particle_spacing").dump() + " m");
-  double wall_length = 0.0;
+  double wall_particles = 0.0;  // layers x the area of every face of a tank, and polyline lengths
   for (const auto& w : s.walls) {
-    if (w.tank)
-      wall_length += w.layers * (2.0 * (w.tank->max - w.tank->min).sum() + 2.0 * w.layers * s.particle_spacing);
+    if (w.tank) {
+      const Vec<Dim> outer = (w.tank->max - w.tank->min).array() + 2.0 * w.layers * dp;
+      for (int d = 0; d < Dim; ++d) wall_particles += 2.0 * w.layers * outer.prod() / outer[d] / std::pow(dp, Dim - 1);
+    }
     for (std::size_t k = 0; k + 1 < w.polyline.size(); ++k)
-      wall_length += w.layers * (w.polyline[k + 1] - w.polyline[k]).norm();
+      wall_particles += w.layers * (w.polyline[k + 1] - w.polyline[k]).norm() / dp;
   }
-  if (wall_length / s.particle_spacing > particle_limit)
+  if (wall_particles > particle_limit)
     throw InputError(file, "/walls", "the walls would hold more than 2e8 particles at this particle_spacing");
   // Single precision covers the viscous terms that need only the pair (fluid/vector_rates.hpp).
   const bool laminar = s.viscosity == fluid::ViscosityModel::laminar;
@@ -231,7 +286,7 @@ void apply_override(json& scene, const std::string& assignment, const std::strin
   }
 }
 
-Settings<2> load_scene(const std::string& path, const std::vector<std::string>& overrides) {
+json read_scene_file(const std::string& path, const std::vector<std::string>& overrides) {
   std::ifstream in(path);
   if (!in) throw InputError(path, "", "cannot open the scene file");
   std::stringstream text;
@@ -243,7 +298,23 @@ Settings<2> load_scene(const std::string& path, const std::vector<std::string>& 
     throw InputError(path, "", std::string("not valid JSON: ") + e.what());
   }
   for (const auto& o : overrides) apply_override(scene, o, path);
-  return parse_scene(scene, path);
+  return scene;
 }
+
+template <int Dim>
+Settings<Dim> load_scene(const std::string& path, const std::vector<std::string>& overrides) {
+  return parse_scene<Dim>(read_scene_file(path, overrides), path);
+}
+
+AnySettings load_any_scene(const std::string& path, const std::vector<std::string>& overrides) {
+  const json scene = read_scene_file(path, overrides);
+  if (scene_dimension(scene, path) == 3) return parse_scene<3>(scene, path);
+  return parse_scene<2>(scene, path);
+}
+
+template Settings<2> parse_scene<2>(const json&, const std::string&);
+template Settings<3> parse_scene<3>(const json&, const std::string&);
+template Settings<2> load_scene<2>(const std::string&, const std::vector<std::string>&);
+template Settings<3> load_scene<3>(const std::string&, const std::vector<std::string>&);
 
 }  // namespace impulse

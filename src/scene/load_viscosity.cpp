@@ -5,7 +5,8 @@
 
 namespace impulse::scene {
 
-void read_viscosity(JsonObject& root, Settings<2>& s) {
+template <int Dim>
+void read_viscosity(JsonObject& root, Settings<Dim>& s) {
   // The filter width Delta is the particle spacing unless the scene gives another, "viscosity" object or not.
   s.sps.filter_width = s.particle_spacing;
   if (!root.has("viscosity")) return;
@@ -53,5 +54,8 @@ void read_viscosity(JsonObject& root, Settings<2>& s) {
            "expected a number in [0, 1), found " + describe(v.at("correction_min_reciprocal_condition")));
   v.finish();
 }
+
+template void read_viscosity(JsonObject&, Settings<2>&);
+template void read_viscosity(JsonObject&, Settings<3>&);
 
 }  // namespace impulse::scene

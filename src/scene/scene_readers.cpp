@@ -13,18 +13,22 @@ std::string names_of(const std::vector<std::string>& variables) {
 
 }  // namespace
 
-Box<2> read_box(JsonObject& parent, const std::string& key) {
+template <int Dim>
+Box<Dim> read_box(JsonObject& parent, const std::string& key) {
   JsonObject o = parent.object(key);
-  Box<2> box{as_vector<2>(o.at("min"), o.path_of("min"), o.file()),
-             as_vector<2>(o.at("max"), o.path_of("max"), o.file())};
+  Box<Dim> box{as_vector<Dim>(o.at("min"), o.path_of("min"), o.file()),
+               as_vector<Dim>(o.at("max"), o.path_of("max"), o.file())};
   o.finish();
-  for (int d = 0; d < 2; ++d)
+  for (int d = 0; d < Dim; ++d)
     if (!(box.max[d] > box.min[d]))
       throw InputError(o.file(), o.path(),
                        "expected max > min in every coordinate, found min " + describe(o.at("min")) + " and max " +
                            describe(o.at("max")));
   return box;
 }
+
+template Box<2> read_box<2>(JsonObject&, const std::string&);
+template Box<3> read_box<3>(JsonObject&, const std::string&);
 
 std::map<std::string, double> read_constants(JsonObject c) {
   std::map<std::string, double> constants;

@@ -7,7 +7,7 @@
 
 #include "impulse/bodies/bullet_setup.hpp"
 #include "impulse/errors.hpp"
-#include "impulse/scene/geometry.hpp"
+#include "impulse/scene/lattice.hpp"
 
 namespace impulse::setup {
 
@@ -28,29 +28,41 @@ namespace {
 template <int Dim>
 ParticleSet<Dim> create_particles(const Settings<Dim>& s, const fluid::TaitEquationOfState& eos,
                                   std::vector<bodies::Body>& bodies) {
-  static_assert(Dim == 2, "the scene geometry (scene/geometry.hpp) is 2D");
   const double dp = s.particle_spacing;
   const auto walls = scene::wall_points(s);
   const auto fluid = scene::fluid_points(s, walls);
   const auto [vertical, up] = vertical_axis<Dim>(s.gravity, s.periodic);
-  const int across = 1 - vertical;
   const double g = std::max(0.0, -up * s.gravity[vertical]);
   auto height = [&, vertical = vertical, up = up](const Vec<Dim>& x) { return up * x[vertical]; };
 
-  auto column = [&](const Vec<Dim>& x) {
-    return static_cast<long long>(std::floor((x[across] - s.domain.min[across]) / dp));
+  // A column is a cell of the lattice across gravity (a strip in 2D, a square prism in 3D).
+  using Column = std::array<long long, Dim - 1>;
+  auto column = [&, vertical = vertical](const Vec<Dim>& x) {
+    Column c{};
+    for (int d = 0, k = 0; d < Dim; ++d)
+      if (d != vertical) c[k++] = static_cast<long long>(std::floor((x[d] - s.domain.min[d]) / dp));
+    return c;
   };
-  std::map<long long, double> surface;  // column -> free-surface height
+  std::map<Column, double> surface;  // column -> free-surface height
   for (const auto& x : fluid.position) {
     auto [it, fresh] = surface.try_emplace(column(x), height(x) + 0.5 * dp);
     if (!fresh) it->second = std::max(it->second, height(x) + 0.5 * dp);
   }
   int widest = 0;
   for (const auto& w : s.walls) widest = std::max(widest, w.layers);
+  // The highest surface among the columns within `window` of x's (wall and body particles
+  // stand beside the water, not under it).
   auto hydrostatic_density = [&](const Vec<Dim>& x, int window) {
     double level = -std::numeric_limits<double>::infinity();
-    for (long long c = column(x) - window; c <= column(x) + window; ++c)
+    const Column centre = column(x);
+    const int side = 2 * window + 1;
+    int neighbours = 1;
+    for (int d = 0; d < Dim - 1; ++d) neighbours *= side;
+    for (int n = 0; n < neighbours; ++n) {
+      Column c = centre;
+      for (int d = 0, rest = n; d < Dim - 1; ++d, rest /= side) c[d] += rest % side - window;
       if (auto it = surface.find(c); it != surface.end()) level = std::max(level, it->second);
+    }
     const double p = std::isfinite(level) ? std::max(0.0, s.reference_density * g * (level - height(x))) : 0.0;
     return eos.density_at(eos.background_pressure + p);
   };
@@ -63,24 +75,25 @@ ParticleSet<Dim> create_particles(const Settings<Dim>& s, const fluid::TaitEquat
         std::isnan(given) ? hydrostatic_density(fluid.position[i], 0) : eos.density_at(eos.background_pressure + given);
     if (!(rho > 0.0))
       throw InputError(s.file, "/fluid",
-                       "the initial pressure " + std::to_string(given) + " Pa at (" +
-                           std::to_string(fluid.position[i].x()) + ", " + std::to_string(fluid.position[i].y()) +
-                           ") is below what the equation of state can give (-B)");
+                       "the initial pressure " + std::to_string(given) + " Pa at " +
+                           scene::coordinates(fluid.position[i]) +
+                           " is below what the equation of state can give (-B)");
     particles.add(fluid.position[i], fluid.velocity[i], rho, rho * cell_volume, Kind::fluid);
   }
   for (const auto& x : walls) {
     const double rho = hydrostatic_density(x, widest + 2);
     particles.add(x, Vec<Dim>::Zero(), rho, rho * cell_volume, Kind::wall);
   }
-  for (const auto& spec : s.bodies) {
-    bodies.push_back(bodies::make_body(spec, dp, static_cast<std::int64_t>(particles.size())));
-    const auto& body = bodies.back();
-    for (const auto& offset : body.particle_offsets) {
-      const Vec<Dim> x = bodies::point_position(body.state, offset);
-      const double rho = hydrostatic_density(x, spec.layers + 2);
-      particles.add(x, bodies::point_velocity(body.state, x), rho, rho * cell_volume, Kind::body);
+  if constexpr (Dim == 2)
+    for (const auto& spec : s.bodies) {
+      bodies.push_back(bodies::make_body(spec, dp, static_cast<std::int64_t>(particles.size())));
+      const auto& body = bodies.back();
+      for (const auto& offset : body.particle_offsets) {
+        const Vec<Dim> x = bodies::point_position(body.state, offset);
+        const double rho = hydrostatic_density(x, spec.layers + 2);
+        particles.add(x, bodies::point_velocity(body.state, x), rho, rho * cell_volume, Kind::body);
+      }
     }
-  }
   return particles;
 }
 
@@ -88,18 +101,12 @@ ParticleSet<Dim> create_particles(const Settings<Dim>& s, const fluid::TaitEquat
 
 template <int Dim>
 InitialState<Dim> initial_state(const Settings<Dim>& settings) {
-  if constexpr (Dim != 2) {
-    // The scene geometry (scene/geometry.hpp) and the rigid bodies are 2D; a 3D state is built
-    // from its particles (Simulation's second constructor).
-    throw InputError(settings.file, "/dimension", "expected 2: fluid regions, walls and bodies are 2D so far");
-  } else {
-    const fluid::TaitEquationOfState eos{settings.reference_density, settings.sound_speed, settings.gamma,
-                                         settings.background_pressure};
-    InitialState<Dim> out;
-    out.particles = create_particles(settings, eos, out.bodies);
-    out.bullet = bodies::make_bullet_world(settings, out.bodies);
-    return out;
-  }
+  const fluid::TaitEquationOfState eos{settings.reference_density, settings.sound_speed, settings.gamma,
+                                       settings.background_pressure};
+  InitialState<Dim> out;
+  out.particles = create_particles(settings, eos, out.bodies);
+  if constexpr (Dim == 2) out.bullet = bodies::make_bullet_world(settings, out.bodies);
+  return out;
 }
 
 template std::pair<int, double> vertical_axis<2>(const Vec<2>&, const std::array<bool, 2>&);

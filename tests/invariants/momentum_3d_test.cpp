@@ -109,14 +109,3 @@ TEST(Momentum3dCentralViscosity, IsConservedToRoundOff) {
         << "before " << before.angular_momentum.transpose() << ", after " << after.angular_momentum.transpose();
   }
 }
-
-// A 3D scene from a file is refused with a clear message until the scene geometry is 3D.
-TEST(Setup3d, SceneGeometryIsRefusedWithAMessage) {
-  const Settings<3> settings = colliding_blocks_3d(KernelType::wendland_c2, IntegratorType::verlet);
-  try {
-    Simulation<3> sim(settings);
-    FAIL() << "expected an InputError";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("/dimension"), std::string::npos) << e.what();
-  }
-}

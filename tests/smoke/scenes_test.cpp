@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <set>
 #include <sstream>
+#include <variant>
 
 #include "impulse/run.hpp"
 #include "impulse/scene/load_scene.hpp"
@@ -13,10 +14,14 @@ namespace fs = std::filesystem;
 
 class ShippedScene : public ::testing::TestWithParam<std::string> {};
 
-TEST_P(ShippedScene, RunsAFewSteps) {
-  Simulation<2> sim(load_scene(GetParam()));
+namespace {
+
+// A scene of either dimension; `scene` its file.
+template <int Dim>
+void runs_a_few_steps(const Settings<Dim>& settings, const std::string& scene) {
+  Simulation<Dim> sim(settings);
   RunOptions options;
-  options.output_directory = testing::TempDir() + "impulse_smoke_" + fs::path(GetParam()).stem().string();
+  options.output_directory = testing::TempDir() + "impulse_smoke_" + fs::path(scene).stem().string();
   options.quiet = true;
   options.max_steps = 10;
   std::ostringstream log;
@@ -71,8 +76,9 @@ TEST_P(ShippedScene, RunsAFewSteps) {
 
 // The stages that run are, in order, the stages the listing shows: each step's trace is the
 // listing, where a conditional group (with its stages) may be skipped.
-TEST_P(ShippedScene, StagesRunInTheOrderListed) {
-  Simulation<2> sim(load_scene(GetParam()));
+template <int Dim>
+void stages_run_in_the_order_listed(const Settings<Dim>& settings) {
+  Simulation<Dim> sim(settings);
   const auto listed = sim.pipeline();
   std::vector<std::string> trace;
   sim.trace_stages(&trace);
@@ -95,6 +101,16 @@ TEST_P(ShippedScene, StagesRunInTheOrderListed) {
       EXPECT_EQ(trace.size(), listed.size()) << "the first step runs every stage listed";
     }
   }
+}
+
+}  // namespace
+
+TEST_P(ShippedScene, RunsAFewSteps) {
+  std::visit([&](const auto& settings) { runs_a_few_steps(settings, GetParam()); }, load_any_scene(GetParam()));
+}
+
+TEST_P(ShippedScene, StagesRunInTheOrderListed) {
+  std::visit([](const auto& settings) { stages_run_in_the_order_listed(settings); }, load_any_scene(GetParam()));
 }
 
 static std::vector<std::string> shipped_scenes() {

@@ -7,6 +7,7 @@
 
 #include "impulse/errors.hpp"
 #include "impulse/scene/geometry.hpp"
+#include "impulse/scene/lattice.hpp"
 #include "impulse/scene/load_scene.hpp"
 #include "minimal_scene.hpp"
 
@@ -138,7 +139,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"bad_formula", "/fluid/0/velocity", R"(["-100*x", "100*(y"])",
                  "test.json: /fluid/0/velocity/1: cannot parse the formula \"100*(y\": Missing parenthesis (at "
                  "character 6; names available: x, y)"},
-        BadInput{"dimension", "/dimension", "3", "test.json: /dimension: only 2D scenes are supported so far, found 3"},
+        BadInput{"dimension", "/dimension", "4", "test.json: /dimension: expected 2 or 3, found the number 4"},
+        BadInput{"dimension_here", "/dimension", "3", "test.json: /dimension: expected a 2D scene here, found 3"},
         BadInput{"profile_times_order", "/output/free_surface", R"({"profile_times": [0.5, 0.2]})",
                  "test.json: /output/free_surface/profile_times/1: expected times >= 0 s in ascending order, found the "
                  "number 0.2"},
@@ -177,13 +179,93 @@ TEST(Scene, PeriodicAxisSpansThreeNeighbourReaches) {
   json scene = minimal_scene();
   scene["periodic"] = {"x"};
   scene["limits"] = {{"neighbour_skin", 10}};
-  EXPECT_EQ(error_of(scene),
-            "test.json: /walls/0/tank: a tank has side walls, which a periodic domain cannot have; "
-            "use polylines for the walls");
+  EXPECT_EQ(error_of(scene), "(no error)");
   scene["limits"]["neighbour_skin"] = 20;
   EXPECT_EQ(error_of(scene),
             "test.json: /periodic/0: the domain is too short along a periodic axis: it must be at "
             "least 3 neighbour reaches, kernel support + skin (1.716000 m)");
+}
+
+// Along a periodic axis a tank has no side walls: it must span the period, and its floor then
+// closes on itself (one row per layer, as long as the period, no corner columns).
+TEST(Scene, PeriodicTankSpansThePeriod) {
+  json scene = minimal_scene();
+  scene["periodic"] = {"x"};
+  const auto s = parse_scene(scene, "test.json");
+  EXPECT_EQ(scene::wall_points(s).size(), 3u * 50u);
+  scene["walls"][0]["tank"]["max"][0] = 0.9;
+  EXPECT_EQ(error_of(scene),
+            "test.json: /walls/0/tank: along the periodic axis x a tank has no side walls and must span the domain "
+            "(0.000000 to 1.000000 m), found 0.000000 to 0.900000 m");
+  scene["periodic"] = {"y"};
+  scene["walls"][0]["tank"]["max"][0] = 1.0;
+  scene["domain"]["max"][1] = 0.6;
+  EXPECT_EQ(error_of(scene), "test.json: /walls/0/tank: a tank has a floor across y, which cannot be periodic");
+}
+
+// The minimal scene extruded 0.2 m along z: the same lattice in every z row, walls on four sides.
+json minimal_scene_3d() {
+  json scene = minimal_scene();
+  scene["dimension"] = 3;
+  scene["domain"] = json::parse(R"({"min": [0, 0, 0], "max": [1, 0.6, 0.2]})");
+  scene["fluid"][0]["box"] = json::parse(R"({"min": [0, 0, 0], "max": [1, 0.4, 0.2]})");
+  scene["walls"][0]["tank"] = scene["domain"];
+  return scene;
+}
+
+TEST(Scene3d, LatticeFillsTheBoxAndWallsSurroundIt) {
+  const auto s = parse_scene<3>(minimal_scene_3d(), "test.json");
+  EXPECT_DOUBLE_EQ(s.gravity.y(), -9.81);
+  const auto walls = scene::wall_points(s);
+  const auto fluid = scene::fluid_points(s, walls);
+  EXPECT_EQ(fluid.position.size(), 50u * 20u * 10u);
+  // floor: 3 layers of 56 x 16 (the side walls' layers included); x walls: 2 x 3 layers of 30
+  // rows by 16 (over the z walls' layers); z walls: 2 x 3 layers of 30 rows by 50.
+  EXPECT_EQ(walls.size(), 3u * 56u * 16u + 2u * 3u * 30u * 16u + 2u * 3u * 30u * 50u);
+  EXPECT_EQ(scene::keep_apart(walls, 0.5 * s.particle_spacing).size(), walls.size()) << "a wall point is made twice";
+  double closest = 1e9;
+  for (const auto& f : fluid.position)
+    for (const auto& w : walls) closest = std::min(closest, (f - w).norm());
+  EXPECT_NEAR(closest, 0.02, 1e-12);
+  // Periodic along z: no z walls, the floor spans the period.
+  json scene = minimal_scene_3d();
+  scene["periodic"] = {"z"};
+  scene["domain"]["max"][2] = 0.4;  // three neighbour reaches
+  scene["fluid"][0]["box"]["max"][2] = 0.4;
+  scene["walls"][0]["tank"]["max"][2] = 0.4;
+  const auto slab = parse_scene<3>(scene, "test.json");
+  EXPECT_EQ(scene::wall_points(slab).size(), 3u * 56u * 20u + 2u * 3u * 30u * 20u);
+}
+
+TEST(Scene3d, TwoDimensionalKeysAreRefusedWithAMessage) {
+  auto error_of_3d = [](const json& scene) {
+    try {
+      parse_scene<3>(scene, "test.json");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("(no error)");
+  };
+  json scene = minimal_scene_3d();
+  EXPECT_EQ(error_of_3d(scene), "(no error)");
+  scene["walls"][0] = json::parse(R"({"polyline": [[0, 0], [1, 0]]})");
+  EXPECT_EQ(error_of_3d(scene),
+            "test.json: /walls/0: expected a \"tank\" (walls from meshes are to come), found the object "
+            "{\"polyline\":[[0,0],[1,0]]}");
+  scene = minimal_scene_3d();
+  scene["bodies"] = json::parse(R"([{"name": "box"}])");
+  EXPECT_EQ(error_of_3d(scene), "test.json: /bodies: rigid bodies are 2D so far; a 3D scene cannot have them");
+  scene = minimal_scene_3d();
+  scene["output"]["pressure_probes"] = json::parse(R"({"points": [[0.5, 0.1, 0.1]]})");
+  EXPECT_EQ(error_of_3d(scene),
+            "test.json: /output/pressure_probes: this measurement is 2D only so far; a 3D scene cannot ask for it");
+  scene = minimal_scene_3d();
+  scene["fluid"][0]["velocity"] = json::parse(R"([0, 0])");
+  EXPECT_EQ(error_of_3d(scene),
+            "test.json: /fluid/0/velocity: expected [u, v, w], each a number or a formula of x, y and z, found the "
+            "array [0,0]");
+  scene["fluid"][0]["velocity"] = json::parse(R"([0, 0, "z*"])");
+  EXPECT_NE(error_of_3d(scene).find("names available: x, y, z"), std::string::npos) << error_of_3d(scene);
 }
 
 TEST(Scene, FileErrorsNameTheFile) {

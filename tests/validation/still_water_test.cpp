@@ -1,5 +1,6 @@
-// Still water stays still: after 2 s the fluid is at rest to 1 % of sqrt(g depth), no particle
-// is lost, and the pressure of the bottom row is hydrostatic, rho0 g (depth - y), within 3 %.
+// Still water stays still, in 2D and 3D: after 2 s the fluid is at rest to 1 % of sqrt(g depth),
+// no particle is lost, and the pressure of the bottom row is hydrostatic, rho0 g (depth - y),
+// within 3 %.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -8,18 +9,23 @@
 
 #include "impulse/diagnostics/fluid_sampler.hpp"
 #include "impulse/scene/load_scene.hpp"
-#include "validation_scene.hpp"
 #include "impulse/simulation.hpp"
+#include "validation_scene.hpp"
 
 using namespace impulse;
 
 namespace {
 
-void expect_still_water_at_rest(const std::string& time_override) {
-  const double depth = 0.5, dp = 0.02, g = 9.81;
+// The scene's still water after 2 s at spacing dp (2D or 3D; y up in both): at rest to 1 % of
+// sqrt(g d), no particle lost or in a wall, the bottom row's pressure hydrostatic within
+// `pressure_bound`.
+template <int Dim>
+void expect_still_water_at_rest(const std::string& scene, double dp, const std::string& time_override,
+                                double pressure_bound) {
+  const double depth = 0.5, g = 9.81;
   std::vector<std::string> overrides{"/particle_spacing=" + std::to_string(dp)};
   if (!time_override.empty()) overrides.push_back("/time=" + time_override);
-  Simulation<2> sim(validation::load(IMPULSE_SOURCE_DIR "/scenes/still_water_2d.json", overrides));
+  Simulation<Dim> sim(validation::load<Dim>(IMPULSE_SOURCE_DIR "/scenes/" + scene, overrides));
   const std::size_t fluid_at_start = sim.particles().count(Kind::fluid);
   while (sim.time() < 2.0) sim.step();
 
@@ -39,9 +45,9 @@ void expect_still_water_at_rest(const std::string& time_override) {
   }
   const double relative = (bottom_pressure - bottom_expected) / bottom_expected;
   std::printf(
-      "still water, %s, dp = %.3f m (%zu fluid particles), %lld steps to t = %.3f s: max speed %.3e m/s "
+      "still water %dD, %s, dp = %.3f m (%zu fluid particles), %lld steps to t = %.3f s: max speed %.3e m/s "
       "(%.2f %% of sqrt(g d)), bottom-row pressure %.1f Pa vs hydrostatic %.1f Pa (%+.2f %%), %d particles\n",
-      time_override.empty() ? "the scene's integrator" : time_override.c_str(), dp, fluid_at_start,
+      Dim, time_override.empty() ? "the scene's integrator" : time_override.c_str(), dp, fluid_at_start,
       static_cast<long long>(sim.step_count()), sim.time(), max_speed, 100 * max_speed / std::sqrt(g * depth),
       bottom_pressure / bottom, bottom_expected / bottom, 100 * relative, bottom);
   EXPECT_EQ(p.count(Kind::fluid), fluid_at_start);
@@ -49,24 +55,32 @@ void expect_still_water_at_rest(const std::string& time_override) {
   EXPECT_EQ(sim.fluid_inside_walls(), 0u);
   EXPECT_GE(bottom, 40);
   EXPECT_LT(max_speed, 0.01 * std::sqrt(g * depth));
-  EXPECT_LT(std::abs(relative), 0.03);
+  EXPECT_LT(std::abs(relative), pressure_bound);
 }
 
 }  // namespace
 
-TEST(StillWater, StaysAtRestWithHydrostaticPressure) { expect_still_water_at_rest(""); }
+TEST(StillWater, StaysAtRestWithHydrostaticPressure) {
+  expect_still_water_at_rest<2>("still_water_2d.json", 0.02, "", 0.03);
+}
 
 // The kick-drift-kick leapfrog at CFL 1.0, 1.25 times the scene's step: the same bounds.
 TEST(StillWater, StaysAtRestWithTheKickDriftKickSchemeAtCfl1) {
-  expect_still_water_at_rest(R"({"integrator": "kick_drift_kick", "cfl": 1.0, "end": 2.0})");
+  expect_still_water_at_rest<2>("still_water_2d.json", 0.02,
+                                R"({"integrator": "kick_drift_kick", "cfl": 1.0, "end": 2.0})", 0.03);
 }
+
+// The 3D tank, 0.5 m deep (20 particles at dp = 0.025 m), with the 2D bounds: the bottom row's
+// pressure rises by 0.4-2.2 % above hydrostatic over these 2 s in 2D, and 0.4-1.8 % in 3D
+// (docs/validation.md, "Still water in 3D").
+TEST(StillWater, StaysAtRestIn3d) { expect_still_water_at_rest<3>("still_water_3d.json", 0.025, "", 0.03); }
 
 // A long run: 20 s of still water at a coarse resolution. No particle lost or through a wall at
 // any sampled time, the water at rest at the end, and the total energy drift reported and bounded.
 TEST(StillWater, TwentySecondsWithoutLeaksOrDrift) {
   const double depth = 0.5, dp = 0.025, g = 9.81;
   Simulation<2> sim(validation::load(IMPULSE_SOURCE_DIR "/scenes/still_water_2d.json",
-                               {"/particle_spacing=" + std::to_string(dp), "/time/end=20"}));
+                                     {"/particle_spacing=" + std::to_string(dp), "/time/end=20"}));
   auto energy = [&] {
     double e = 0.0;
     const auto& p = sim.particles();
@@ -106,8 +120,8 @@ TEST(StillWater, FourtakasDeltaSphKeepsTheHydrostaticPressure) {
   auto bottom_pressure = [&](const std::string& form) {
     Simulation<2> sim(
         validation::load(IMPULSE_SOURCE_DIR "/scenes/still_water_2d.json",
-                   {"/particle_spacing=" + std::to_string(dp),
-                    R"(/density_filter={"type": "none", "delta_sph": 0.1, "delta_sph_form": ")" + form + "\"}"}));
+                         {"/particle_spacing=" + std::to_string(dp),
+                          R"(/density_filter={"type": "none", "delta_sph": 0.1, "delta_sph_form": ")" + form + "\"}"}));
     double sum = 0.0;
     int samples = 0;
     while (sim.time() < 2.0) {

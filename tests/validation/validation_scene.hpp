@@ -15,20 +15,21 @@
 
 namespace impulse::validation {
 
-inline Settings<2> load(const std::string& path, const std::vector<std::string>& overrides = {}) {
+template <int Dim = 2>
+Settings<Dim> load(const std::string& path, const std::vector<std::string>& overrides = {}) {
   const char* precision = std::getenv("IMPULSE_VALIDATION_PAIR_PRECISION");
-  if (precision == nullptr || std::string(precision) != "single") return load_scene(path, overrides);
+  if (precision == nullptr || std::string(precision) != "single") return load_scene<Dim>(path, overrides);
   std::ifstream in(path);
   const bool has_limits = nlohmann::json::parse(in).contains("limits");
   std::vector<std::string> single = overrides;
   single.push_back(has_limits ? "/limits/pair_precision=\"single\"" : "/limits={\"pair_precision\": \"single\"}");
   try {
-    Settings<2> settings = load_scene(path, single);
+    Settings<Dim> settings = load_scene<Dim>(path, single);
     std::printf("%s: pair terms in single precision\n", path.c_str());
     return settings;
   } catch (const InputError& e) {
     std::printf("%s: pair terms in double precision (single not available: %s)\n", path.c_str(), e.what());
-    return load_scene(path, overrides);
+    return load_scene<Dim>(path, overrides);
   }
 }
 

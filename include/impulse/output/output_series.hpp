@@ -43,8 +43,8 @@ namespace impulse::output {
 // scene's /output/directory if not. Returns `directory`.
 std::string prepare_output_directory(const std::string& directory, const std::string& scene_file);
 
-// Instantiated for 2: bodies, the free-surface measurements, the vorticity grid and the probes
-// are 2D.
+// Bodies, the free-surface measurements, the vorticity grid and the probes are 2D: a 3D series
+// writes the particle frames and diagnostics.csv.
 template <int Dim>
 class OutputSeries {
  public:
@@ -65,7 +65,8 @@ class OutputSeries {
   void write(Simulation<Dim>& sim);
 
  private:
-  void write_body(Simulation<Dim>& sim, std::size_t b);
+  void measure_2d(Simulation<2>& sim);
+  void write_body(Simulation<2>& sim, std::size_t b);
   void write_vorticity_grid(double time, const diagnostics::FluidSampler& sampler, std::span<const double> omega);
 
   struct BodySeries {
@@ -80,7 +81,7 @@ class OutputSeries {
   OutputSettings settings_;
   PvdCollection fluid_;
   PvdCollection boundary_;
-  DiagnosticsCsv diagnostics_;
+  DiagnosticsCsv<Dim> diagnostics_;
   int frame_;
   std::unique_ptr<SurfaceCsv> surface_;
   Schedule profile_times_, gauge_times_, grid_times_, probe_times_;
@@ -91,5 +92,6 @@ class OutputSeries {
 };
 
 extern template class OutputSeries<2>;
+extern template class OutputSeries<3>;
 
 }  // namespace impulse::output

@@ -31,6 +31,8 @@ void write_particles_vtp(const std::string& path, const ParticleSet<Dim>& partic
                          std::size_t particles_per_piece = 200000);
 extern template void write_particles_vtp<2>(const std::string&, const ParticleSet<2>&, Kind, const OutputSettings&,
                                             std::span<const double>, IdRange, std::size_t);
+extern template void write_particles_vtp<3>(const std::string&, const ParticleSet<3>&, Kind, const OutputSettings&,
+                                            std::span<const double>, IdRange, std::size_t);
 
 // A closed outline (a body's surface) as one polyline cell.
 void write_outline_vtp(const std::string& path, std::span<const Vec<2>> outline,

@@ -5,6 +5,7 @@
 
 namespace impulse::scene {
 
-void read_bodies(JsonObject& root, Settings<2>& settings);
+template <int Dim>
+void read_bodies(JsonObject& root, Settings<Dim>& settings);
 
 }  // namespace impulse::scene

@@ -6,13 +6,20 @@
 
 namespace impulse::scene {
 
-void read_kernel(JsonObject& root, Settings<2>& settings);
-void read_limits(JsonObject& root, Settings<2>& settings);
+template <int Dim>
+void read_kernel(JsonObject& root, Settings<Dim>& settings);
+template <int Dim>
+void read_limits(JsonObject& root, Settings<Dim>& settings);
 // After read_kernel and read_limits: a period must span a few neighbour reaches.
-void read_periodic(JsonObject& root, Settings<2>& settings);
-void read_density_filter(JsonObject& root, Settings<2>& settings);
-void read_time(JsonObject& root, Settings<2>& settings);
-void read_boundary_pressure(JsonObject& root, Settings<2>& settings);
-void read_particle_shifting(JsonObject& root, Settings<2>& settings);
+template <int Dim>
+void read_periodic(JsonObject& root, Settings<Dim>& settings);
+template <int Dim>
+void read_density_filter(JsonObject& root, Settings<Dim>& settings);
+template <int Dim>
+void read_time(JsonObject& root, Settings<Dim>& settings);
+template <int Dim>
+void read_boundary_pressure(JsonObject& root, Settings<Dim>& settings);
+template <int Dim>
+void read_particle_shifting(JsonObject& root, Settings<Dim>& settings);
 
 }  // namespace impulse::scene

@@ -6,6 +6,7 @@
 namespace impulse::scene {
 
 // After the domain and the particle spacing, which give its defaults.
-void read_output(JsonObject& root, Settings<2>& settings);
+template <int Dim>
+void read_output(JsonObject& root, Settings<Dim>& settings);
 
 }  // namespace impulse::scene

@@ -6,6 +6,7 @@
 namespace impulse::scene {
 
 // After read_kernel: the SPS filter width defaults to the particle spacing.
-void read_viscosity(JsonObject& root, Settings<2>& settings);
+template <int Dim>
+void read_viscosity(JsonObject& root, Settings<Dim>& settings);
 
 }  // namespace impulse::scene

@@ -10,8 +10,9 @@
 
 namespace impulse::scene {
 
-// {"min": [x, y], "max": [x, y]} with max > min.
-Box<2> read_box(JsonObject& parent, const std::string& key);
+// {"min": [x, y], "max": [x, y]} (in 3D [x, y, z]) with max > min.
+template <int Dim>
+Box<Dim> read_box(JsonObject& parent, const std::string& key);
 
 // {"name": number, ...}: constants a formula may use.
 std::map<std::string, double> read_constants(JsonObject c);
@@ -22,11 +23,18 @@ std::vector<double> read_numbers(const json& value, const std::string& path, con
 std::vector<double> read_ascending_times(JsonObject& o, const std::string& key);
 
 // A number or a formula string of `variables` (checked now: a bad formula fails at load).
+// coordinate_names<Dim>() are a position's: x, y (and z).
 SharedExpression read_formula(const json& value, const std::string& path, const std::string& file,
                               const std::map<std::string, double>& constants,
                               const std::vector<std::string>& variables = {"x", "y"});
 SharedExpression read_formula(JsonObject& o, const std::string& key, const std::map<std::string, double>& constants,
                               const std::vector<std::string>& variables = {"x", "y"});
+
+template <int Dim>
+std::vector<std::string> coordinate_names() {
+  if constexpr (Dim == 2) return {"x", "y"};
+  return {"x", "y", "z"};
+}
 
 // The value of `option` (scene/options.hpp) that `o` gives under option.key, or its fallback;
 // any other string is an error listing the keys.
