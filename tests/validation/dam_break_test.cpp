@@ -42,17 +42,11 @@ double rms_relative(const FrontHistory& sim, const std::vector<double>& T, const
   return std::sqrt(sum / static_cast<double>(T.size()));
 }
 
-// The scene's surge front at dp = a/30, with its own integrator or with `time` replaced, and
-// the `extra` overrides.
-void expect_front_follows_martin_moyce(const std::string& time_override, const std::vector<std::string>& extra = {}) {
-  const double a = 0.05715;
-  const double dp = a / 30.0;
-  std::vector<std::string> overrides{"/particle_spacing=" + std::to_string(dp), "/time/end=0.17"};
-  if (!time_override.empty()) overrides = {"/particle_spacing=" + std::to_string(dp), "/time=" + time_override};
-  overrides.insert(overrides.end(), extra.begin(), extra.end());
-  const auto settings = validation::load(IMPULSE_SOURCE_DIR "/scenes/dam_break_2d.json", overrides);
-  Simulation<2> sim(settings);
-  const double time_scale = std::sqrt(2.0 * 9.81 / a);
+// Runs to T = 3.2 and records the surge front (T, Z) at every step: the largest x of the fluid
+// plus dp/2, over the column width a.
+template <int Dim>
+FrontHistory run_surge(Simulation<Dim>& sim, double a) {
+  const double time_scale = std::sqrt(2.0 * 9.81 / a), dp = sim.settings().particle_spacing;
   FrontHistory front;
   auto record = [&] {
     double x = 0.0;
@@ -67,6 +61,35 @@ void expect_front_follows_martin_moyce(const std::string& time_override, const s
     sim.step();
     record();
   }
+  return front;
+}
+
+// The 2D scene extruded along z by `thickness` and periodic along z: a slab of the same flow.
+nlohmann::json extruded(nlohmann::json scene, double thickness) {
+  scene["dimension"] = 3;
+  auto extend = [&](nlohmann::json& box) {
+    box["min"].push_back(0.0);
+    box["max"].push_back(thickness);
+  };
+  extend(scene["domain"]);
+  for (auto& region : scene["fluid"]) extend(region["box"]);
+  for (auto& wall : scene["walls"]) extend(wall["tank"]);
+  scene["gravity"].push_back(0.0);
+  scene["periodic"] = {"z"};
+  return scene;
+}
+
+// The scene's surge front at dp = a/30, with its own integrator or with `time` replaced, and
+// the `extra` overrides.
+void expect_front_follows_martin_moyce(const std::string& time_override, const std::vector<std::string>& extra = {}) {
+  const double a = 0.05715;
+  const double dp = a / 30.0;
+  std::vector<std::string> overrides{"/particle_spacing=" + std::to_string(dp), "/time/end=0.17"};
+  if (!time_override.empty()) overrides = {"/particle_spacing=" + std::to_string(dp), "/time=" + time_override};
+  overrides.insert(overrides.end(), extra.begin(), extra.end());
+  const auto settings = validation::load(IMPULSE_SOURCE_DIR "/scenes/dam_break_2d.json", overrides);
+  Simulation<2> sim(settings);
+  const FrontHistory front = run_surge(sim, a);
   auto data = reference::read_reference_csv(IMPULSE_SOURCE_DIR "/tests/data/dambreak_martin_moyce1952_surge_front.csv");
   std::vector<double> T, Z;
   for (std::size_t k = 0; k < data["T_nondim"].size(); ++k) {
@@ -111,4 +134,32 @@ TEST(DamBreak, SurgeFrontWithThePredictorCorrectorAtCfl02) {
 // pair terms to float (relative 6e-8) is far below the front's own error.
 TEST(DamBreak, SurgeFrontWithSinglePrecisionPairTerms) {
   expect_front_follows_martin_moyce("", {"/limits/pair_precision=\"single\""});
+}
+
+// 3D reproduces 2D: the dam break as a slab periodic along z, as thin as the period allows
+// (three neighbour reaches, 12 dp), at dp = a/15, gives the 2D front at the same spacing:
+// both runs are the same flow, so the 3D kernel sums, neighbour list and periodic wrap are
+// what is tested. Bound 1 % on the largest relative difference over T <= 3.
+TEST(DamBreak, ThreeDimensionalSlabGivesTheTwoDimensionalFront) {
+  const double a = 0.05715, dp = a / 15.0;
+  const std::string file = IMPULSE_SOURCE_DIR "/scenes/dam_break_2d.json";
+  const auto scene = read_scene_file(file, {"/particle_spacing=" + std::to_string(dp)});
+  Simulation<2> plane(parse_scene<2>(scene, file));
+  const FrontHistory flat = run_surge(plane, a);
+  Simulation<3> slab(parse_scene<3>(extruded(scene, 12 * dp), file));
+  const FrontHistory thick = run_surge(slab, a);
+  double largest = 0.0, at = 0.0;
+  for (double T = 0.0; T <= 3.0 + 1e-12; T += 0.05) {
+    const double difference = std::abs(thick.at(T) / flat.at(T) - 1.0);
+    if (difference > largest) largest = difference, at = T;
+  }
+  std::printf(
+      "dam break slab, dp = a/15: 2D %zu fluid particles, %lld steps; 3D %zu fluid particles, %lld steps; "
+      "largest relative front difference %.3f %% at T = %.2f; Z(T = 3) %.4f (2D) and %.4f (3D)\n",
+      plane.particles().count(Kind::fluid), static_cast<long long>(plane.step_count()),
+      slab.particles().count(Kind::fluid), static_cast<long long>(slab.step_count()), 100 * largest, at, flat.at(3.0),
+      thick.at(3.0));
+  EXPECT_EQ(slab.removed_particles(), 0);
+  EXPECT_EQ(slab.fluid_inside_walls(), 0u);
+  EXPECT_LE(largest, 0.01);
 }
