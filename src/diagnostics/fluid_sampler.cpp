@@ -4,11 +4,12 @@
 
 namespace impulse::diagnostics {
 
-FluidSampler::FluidSampler(const ParticleSet<2>& p, const AnyKernel<2>& kernel) : kernel_(kernel) {
+template <int Dim>
+FluidSampler<Dim>::FluidSampler(const ParticleSet<Dim>& p, const AnyKernel<Dim>& kernel) : kernel_(kernel) {
   support_ = std::visit([](const auto& k) { return k.support_radius(); }, kernel_);
   std::vector<std::uint32_t> fluid;
-  Vec<2> upper = Vec<2>::Constant(-std::numeric_limits<double>::infinity());
-  lower_ = Vec<2>::Constant(std::numeric_limits<double>::infinity());
+  Vec<Dim> upper = Vec<Dim>::Constant(-std::numeric_limits<double>::infinity());
+  lower_ = Vec<Dim>::Constant(std::numeric_limits<double>::infinity());
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (p.kind[i] != Kind::fluid) continue;
     fluid.push_back(static_cast<std::uint32_t>(i));
@@ -16,14 +17,19 @@ FluidSampler::FluidSampler(const ParticleSet<2>& p, const AnyKernel<2>& kernel) 
     upper = upper.cwiseMax(p.position[i]);
   }
   if (fluid.empty()) return;
-  columns_ = static_cast<int>(std::floor((upper.x() - lower_.x()) / support_)) + 1;
-  rows_ = static_cast<int>(std::floor((upper.y() - lower_.y()) / support_)) + 1;
+  std::size_t total = 1;
+  for (int d = 0; d < Dim; ++d) {
+    cells_[d] = static_cast<int>(std::floor((upper[d] - lower_[d]) / support_)) + 1;
+    total *= static_cast<std::size_t>(cells_[d]);
+  }
   // Counting sort by cell; within a cell the ParticleSet order is kept.
-  cell_start_.assign(static_cast<std::size_t>(columns_) * rows_ + 1, 0);
+  cell_start_.assign(total + 1, 0);
   std::vector<std::size_t> cell_of(fluid.size());
   for (std::size_t n = 0; n < fluid.size(); ++n) {
-    const Vec<2>& x = p.position[fluid[n]];
-    cell_of[n] = cell(column_of(x.x()), row_of(x.y()));
+    const Vec<Dim>& x = p.position[fluid[n]];
+    Cell c;
+    for (int d = 0; d < Dim; ++d) c[d] = index_along(d, x[d]);
+    cell_of[n] = cell(c);
     ++cell_start_[cell_of[n] + 1];
   }
   for (std::size_t c = 1; c < cell_start_.size(); ++c) cell_start_[c] += cell_start_[c - 1];
@@ -40,39 +46,72 @@ FluidSampler::FluidSampler(const ParticleSet<2>& p, const AnyKernel<2>& kernel) 
   }
 }
 
-int FluidSampler::column_of(double x) const {
-  return std::clamp(static_cast<int>(std::floor((x - lower_.x()) / support_)), 0, columns_ - 1);
-}
-int FluidSampler::row_of(double y) const {
-  return std::clamp(static_cast<int>(std::floor((y - lower_.y()) / support_)), 0, rows_ - 1);
+template <int Dim>
+int FluidSampler<Dim>::index_along(int d, double x) const {
+  return std::clamp(static_cast<int>(std::floor((x - lower_[d]) / support_)), 0, cells_[d] - 1);
 }
 
+template <int Dim>
+Vec<Dim> FluidSampler<Dim>::on_line(const Horizontal<Dim>& at, double y) {
+  if constexpr (Dim == 2)
+    return Vec<2>(at, y);
+  else
+    return Vec<3>(at.x(), y, at.y());
+}
+
+template <int Dim>
 template <class Kernel, class Fn>
-void FluidSampler::for_each_near(const Kernel& kernel, const Vec<2>& x, Fn&& fn) const {
+void FluidSampler<Dim>::for_each_near(const Kernel& kernel, const Vec<Dim>& x, Fn&& fn) const {
   // Points beyond the fluid's box by more than a support see no particle.
-  if (x.x() < lower_.x() - support_ || x.y() < lower_.y() - support_ ||
-      x.x() > lower_.x() + columns_ * support_ + support_ || x.y() > lower_.y() + rows_ * support_ + support_)
-    return;
-  const int c0 = column_of(x.x()), r0 = row_of(x.y());
-  for (int r = std::max(0, r0 - 1); r <= std::min(rows_ - 1, r0 + 1); ++r)
-    for (int c = std::max(0, c0 - 1); c <= std::min(columns_ - 1, c0 + 1); ++c)
-      for (std::uint32_t k = cell_start_[cell(c, r)]; k < cell_start_[cell(c, r) + 1]; ++k) {
-        const double distance = (x - position_[k]).norm();
-        if (distance < kernel.support_radius()) fn(k, distance);
-      }
+  for (int d = 0; d < Dim; ++d)
+    if (x[d] < lower_[d] - support_ || x[d] > lower_[d] + cells_[d] * support_ + support_) return;
+  Cell first, last;
+  for (int d = 0; d < Dim; ++d) {
+    const int centre = index_along(d, x[d]);
+    first[d] = std::max(0, centre - 1);
+    last[d] = std::min(cells_[d] - 1, centre + 1);
+  }
+  // x fastest, the last axis slowest: the same order of the sum for every query of a cell.
+  for (Cell c = first;;) {
+    const std::size_t n = cell(c);
+    for (std::uint32_t k = cell_start_[n]; k < cell_start_[n + 1]; ++k) {
+      const double distance = (x - position_[k]).norm();
+      if (distance < kernel.support_radius()) fn(k, distance);
+    }
+    int d = 0;
+    while (d < Dim && c[d] == last[d]) c[d] = first[d], ++d;
+    if (d == Dim) return;
+    ++c[d];
+  }
 }
 
+template <int Dim>
 template <class Fn>
-void FluidSampler::for_each_in_column(double x, double half_width, Fn&& fn) const {
+void FluidSampler<Dim>::for_each_in_column(const Horizontal<Dim>& at, double half_width, Fn&& fn) const {
   if (empty()) return;
-  const int first = column_of(x - half_width), last = column_of(x + half_width);
-  for (int r = 0; r < rows_; ++r)
-    for (int c = first; c <= last; ++c)
-      for (std::uint32_t k = cell_start_[cell(c, r)]; k < cell_start_[cell(c, r) + 1]; ++k)
-        if (std::abs(position_[k].x() - x) <= half_width) fn(k);
+  constexpr int up = 1;
+  const Vec<Dim> centre = on_line(at, 0.0);
+  Cell first{}, last{};
+  for (int d = 0; d < Dim; ++d) {
+    first[d] = d == up ? 0 : index_along(d, centre[d] - half_width);
+    last[d] = d == up ? cells_[d] - 1 : index_along(d, centre[d] + half_width);
+  }
+  for (Cell c = first;;) {
+    const std::size_t n = cell(c);
+    for (std::uint32_t k = cell_start_[n]; k < cell_start_[n + 1]; ++k) {
+      bool inside = true;
+      for (int d = 0; d < Dim; ++d) inside = inside && (d == up || std::abs(position_[k][d] - centre[d]) <= half_width);
+      if (inside) fn(k);
+    }
+    int d = 0;
+    while (d < Dim && c[d] == last[d]) c[d] = first[d], ++d;
+    if (d == Dim) return;
+    ++c[d];
+  }
 }
 
-double FluidSampler::fluid_fraction(const Vec<2>& x) const {
+template <int Dim>
+double FluidSampler<Dim>::fluid_fraction(const Vec<Dim>& x) const {
   if (empty()) return 0.0;
   return std::visit(
       [&](const auto& kernel) {
@@ -83,7 +122,8 @@ double FluidSampler::fluid_fraction(const Vec<2>& x) const {
       kernel_);
 }
 
-double FluidSampler::interpolate(const Vec<2>& x, std::span<const double> field, double min_fraction) const {
+template <int Dim>
+double FluidSampler<Dim>::interpolate(const Vec<Dim>& x, std::span<const double> field, double min_fraction) const {
   if (empty()) return 0.0;
   return std::visit(
       [&](const auto& kernel) {
@@ -98,11 +138,12 @@ double FluidSampler::interpolate(const Vec<2>& x, std::span<const double> field,
       kernel_);
 }
 
-double FluidSampler::surface_by_fluid_fraction(double x) const {
+template <int Dim>
+double FluidSampler<Dim>::surface_by_fluid_fraction(const Horizontal<Dim>& at) const {
   constexpr double nan = std::numeric_limits<double>::quiet_NaN();
   // The highest particle within one support of the line bounds the search from above.
   double top = -std::numeric_limits<double>::infinity(), bottom = std::numeric_limits<double>::infinity();
-  for_each_in_column(x, support_, [&](std::uint32_t k) {
+  for_each_in_column(at, support_, [&](std::uint32_t k) {
     top = std::max(top, position_[k].y());
     bottom = std::min(bottom, position_[k].y());
   });
@@ -111,22 +152,27 @@ double FluidSampler::surface_by_fluid_fraction(double x) const {
   const double step = support_ / 8.0;
   double above = top + support_;
   for (double y = above - step; y >= bottom - support_; above = y, y -= step) {
-    if (fluid_fraction({x, y}) < 0.5) continue;
+    if (fluid_fraction(on_line(at, y)) < 0.5) continue;
     double below = y;
     while (above - below > 1e-6 * support_) {
       const double middle = 0.5 * (above + below);
-      (fluid_fraction({x, middle}) >= 0.5 ? below : above) = middle;
+      (fluid_fraction(on_line(at, middle)) >= 0.5 ? below : above) = middle;
     }
     return 0.5 * (above + below);
   }
   return nan;
 }
 
-double FluidSampler::surface_by_highest_particle(double x, double width, double particle_spacing) const {
+template <int Dim>
+double FluidSampler<Dim>::surface_by_highest_particle(const Horizontal<Dim>& at, double width,
+                                                      double particle_spacing) const {
   double top = -std::numeric_limits<double>::infinity();
   // A hair wider than width/2, so a gauge midway between two lattice columns sees both.
-  for_each_in_column(x, 0.5 * width * (1.0 + 1e-9), [&](std::uint32_t k) { top = std::max(top, position_[k].y()); });
+  for_each_in_column(at, 0.5 * width * (1.0 + 1e-9), [&](std::uint32_t k) { top = std::max(top, position_[k].y()); });
   return std::isfinite(top) ? top + 0.5 * particle_spacing : std::numeric_limits<double>::quiet_NaN();
 }
+
+template class FluidSampler<2>;
+template class FluidSampler<3>;
 
 }  // namespace impulse::diagnostics

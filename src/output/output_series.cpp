@@ -121,7 +121,7 @@ void OutputSeries<Dim>::measure_2d(Simulation<2>& sim) {
   if (!profile && !gauge && !grid && !probe && sensing.empty()) return;
   // Vorticity first: it refreshes the neighbour list, which may reorder the particles.
   const std::vector<double> omega = grid ? sim.vorticity() : std::vector<double>{};
-  const diagnostics::FluidSampler sampler(sim.particles(), sim.settings().smoothing_kernel());
+  const diagnostics::FluidSampler<2> sampler(sim.particles(), sim.settings().smoothing_kernel());
   if (profile) surface_->write_profile(t, sampler);
   if (gauge) surface_->write_gauges(t, sampler);
   if (grid) write_vorticity_grid(t, sampler, omega);
@@ -183,7 +183,7 @@ void OutputSeries<Dim>::write_body(Simulation<2>& sim, std::size_t b) {
 // vorticity_grid_NNNNNN.vti: omega interpolated from the fluid (s^-1; 0 where the fluid fraction
 // is below 1/2, i.e. outside the fluid) and the fluid fraction itself.
 template <int Dim>
-void OutputSeries<Dim>::write_vorticity_grid(double time, const diagnostics::FluidSampler& sampler,
+void OutputSeries<Dim>::write_vorticity_grid(double time, const diagnostics::FluidSampler<2>& sampler,
                                              std::span<const double> omega) {
   const auto& grid = *settings_.vorticity_grid;
   const int nodes_x = static_cast<int>(std::floor((grid.max.x() - grid.min.x()) / grid.spacing + 1e-9)) + 1;

@@ -21,7 +21,7 @@ SurfaceCsv::SurfaceCsv(const std::string& directory, const FreeSurfaceOutput& se
   }
 }
 
-void SurfaceCsv::write_profile(double time, const diagnostics::FluidSampler& sampler) {
+void SurfaceCsv::write_profile(double time, const diagnostics::FluidSampler<2>& sampler) {
   const double from = settings_.profile_from, spacing = settings_.profile_spacing;
   const auto points = static_cast<std::size_t>(std::floor((settings_.profile_to - from) / spacing + 1e-9)) + 1;
   std::vector<double> surface(points), highest(points);
@@ -39,7 +39,7 @@ void SurfaceCsv::write_profile(double time, const diagnostics::FluidSampler& sam
   profiles_->end_row();
 }
 
-void SurfaceCsv::write_gauges(double time, const diagnostics::FluidSampler& sampler) {
+void SurfaceCsv::write_gauges(double time, const diagnostics::FluidSampler<2>& sampler) {
   auto& out = gauges_->out();
   out << std::setprecision(10) << time;
   for (double x : settings_.gauges)

@@ -38,7 +38,7 @@ double interpolate(const std::vector<double>& x, const std::vector<double>& y, d
   return y.back();
 }
 
-diagnostics::FluidSampler sampler_of(const Simulation<2>& sim) {
+diagnostics::FluidSampler<2> sampler_of(const Simulation<2>& sim) {
   return diagnostics::FluidSampler(sim.particles(), sim.settings().smoothing_kernel());
 }
 

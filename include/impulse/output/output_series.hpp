@@ -67,7 +67,7 @@ class OutputSeries {
  private:
   void measure_2d(Simulation<2>& sim);
   void write_body(Simulation<2>& sim, std::size_t b);
-  void write_vorticity_grid(double time, const diagnostics::FluidSampler& sampler, std::span<const double> omega);
+  void write_vorticity_grid(double time, const diagnostics::FluidSampler<2>& sampler, std::span<const double> omega);
 
   struct BodySeries {
     BodyCsv csv;

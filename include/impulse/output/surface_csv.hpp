@@ -18,8 +18,8 @@ class SurfaceCsv {
  public:
   SurfaceCsv(const std::string& directory, const FreeSurfaceOutput& settings, double particle_spacing,
              std::optional<double> resume_at = {});
-  void write_profile(double time, const diagnostics::FluidSampler& sampler);
-  void write_gauges(double time, const diagnostics::FluidSampler& sampler);
+  void write_profile(double time, const diagnostics::FluidSampler<2>& sampler);
+  void write_gauges(double time, const diagnostics::FluidSampler<2>& sampler);
 
  private:
   FreeSurfaceOutput settings_;
