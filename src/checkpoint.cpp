@@ -105,6 +105,9 @@ class Reader {
 template <int Dim>
 void Simulation<Dim>::save_checkpoint(std::ostream& out) {
   passes::rebuild_neighbours(state_);  // the same sorted order and list as a run that loads this
+  // and the same first step: carried kick-drift-kick rates are summed in the old order, so both
+  // runs evaluate them anew.
+  state_.rates_current = false;
   const State<Dim>& s = state_;
   Writer w(out);
   out.write(magic, sizeof magic);

@@ -48,15 +48,16 @@ bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
 }
 
-void expect_restart_is_exact(const Settings<2>& settings, int before, int after) {
+template <int Dim>
+void expect_restart_is_exact(const Settings<Dim>& settings, int before, int after) {
   omp_set_num_threads(1);
-  Simulation<2> original(settings);
+  Simulation<Dim> original(settings);
   for (int k = 0; k < before; ++k) original.step();
   std::stringstream checkpoint;
   original.save_checkpoint(checkpoint);
   for (int k = 0; k < after; ++k) original.step();
 
-  Simulation<2> restarted(settings);
+  Simulation<Dim> restarted(settings);
   restarted.load_checkpoint(checkpoint, "test checkpoint");
   for (int k = 0; k < after; ++k) restarted.step();
 
@@ -68,12 +69,15 @@ void expect_restart_is_exact(const Settings<2>& settings, int before, int after)
   EXPECT_TRUE(same_bits(a.position, b.position));
   EXPECT_TRUE(same_bits(a.velocity, b.velocity));
   EXPECT_TRUE(same_bits(a.density, b.density));
-  const auto& body_a = original.bodies()[0].state;
-  const auto& body_b = restarted.bodies()[0].state;
-  EXPECT_EQ(body_a.centre.x(), body_b.centre.x());
-  EXPECT_EQ(body_a.centre.y(), body_b.centre.y());
-  EXPECT_EQ(body_a.angle, body_b.angle);
-  EXPECT_EQ(body_a.velocity.y(), body_b.velocity.y());
+  ASSERT_EQ(original.bodies().size(), restarted.bodies().size());
+  for (std::size_t k = 0; k < original.bodies().size(); ++k) {
+    const auto& body_a = original.bodies()[k].state;
+    const auto& body_b = restarted.bodies()[k].state;
+    EXPECT_EQ(body_a.centre.x(), body_b.centre.x());
+    EXPECT_EQ(body_a.centre.y(), body_b.centre.y());
+    EXPECT_EQ(body_a.angle, body_b.angle);
+    EXPECT_EQ(body_a.velocity.y(), body_b.velocity.y());
+  }
   EXPECT_GT(original.time(), 0.0);
   omp_set_num_threads(omp_get_num_procs());
 }
@@ -91,6 +95,13 @@ TEST(Checkpoint, VerletWithAPrescribedBodyContinuesBitForBit) {
   expect_restart_is_exact(restart_scene("verlet", R"({ "type": "velocity", "velocity": ["0.1*t", -0.5] })"), 45, 40);
 }
 
+// Kick-drift-kick carries its rates from one step to the next: the run that saves must
+// re-evaluate them as the restarted one does.
+TEST(Checkpoint, KickDriftKickWithAPrescribedBodyContinuesBitForBit) {
+  expect_restart_is_exact(restart_scene("kick_drift_kick", R"({ "type": "velocity", "velocity": ["0.1*t", -0.5] })"),
+                          45, 40);
+}
+
 // Extrapolated boundary pressure reads the bodies' last-step accelerations: a box in the water,
 // accelerating sideways, continues bit for bit only if the checkpoint carries them.
 TEST(Checkpoint, ExtrapolatedBoundaryPressureWithAnAcceleratingBodyContinuesBitForBit) {
@@ -100,6 +111,27 @@ TEST(Checkpoint, ExtrapolatedBoundaryPressureWithAnAcceleratingBodyContinuesBitF
 }
 
 // A checkpoint of another format version (the 4 bytes after the magic) is refused with both versions named.
+// A 3D scene, periodic along z, with the density filter (an extra evaluation) between the
+// checkpoint and the end: the same bits.
+TEST(Checkpoint, ThreeDimensionalPeriodicSceneContinuesBitForBit) {
+  const auto settings = parse_scene<3>(nlohmann::json::parse(R"({
+    "name": "restart_3d", "dimension": 3,
+    "domain": { "min": [0, 0, 0], "max": [0.3, 0.3, 0.2] },
+    "particle_spacing": 0.02,
+    "kernel": "wendland_c2", "smoothing_length_ratio": 1.4142,
+    "fluid_properties": { "sound_speed": 15 },
+    "gravity": [0, -9.81, 0],
+    "periodic": ["z"],
+    "density_filter": { "type": "shepard", "every": 7 },
+    "time": { "integrator": "kick_drift_kick", "end": 1 },
+    "fluid": [ { "box": { "min": [0, 0, 0], "max": [0.1, 0.2, 0.2] } } ],
+    "walls": [ { "tank": { "min": [0, 0, 0], "max": [0.3, 0.3, 0.2] } } ],
+    "output": { "directory": "unused", "interval": 1 }
+  })"),
+                                       "restart_3d.json");
+  expect_restart_is_exact(settings, 20, 25);
+}
+
 TEST(Checkpoint, AnotherFormatVersionIsRefusedByName) {
   Simulation<2> a(restart_scene("verlet", R"({ "type": "fixed" })"));
   a.step();
