@@ -13,7 +13,8 @@
 
 namespace impulse {
 
-std::vector<PipelinePass> output_pipeline(const OutputSettings& output) {
+template <int Dim>
+std::vector<PipelinePass> output_pipeline(const OutputSettings<Dim>& output) {
   std::vector<PipelinePass> out;
   std::ostringstream frames;
   frames << "every " << output.interval << " s of simulated time, "
@@ -32,6 +33,9 @@ std::vector<PipelinePass> output_pipeline(const OutputSettings& output) {
     out.push_back({"vorticity", output.vorticity ? "at output times (a particle field)" : "at the grid's times"});
   return out;
 }
+
+template std::vector<PipelinePass> output_pipeline(const OutputSettings<2>&);
+template std::vector<PipelinePass> output_pipeline(const OutputSettings<3>&);
 
 }  // namespace impulse
 
@@ -80,7 +84,7 @@ OutputSeries<Dim>::OutputSeries(const std::string& directory, const Settings<Dim
     }
   }
   if (const auto& surface = settings_.free_surface) {
-    surface_ = std::make_unique<SurfaceCsv>(directory, *surface, scene.particle_spacing, resume_at);
+    surface_ = std::make_unique<SurfaceCsv<Dim>>(directory, *surface, scene.particle_spacing, resume_at);
     profile_times_ = Schedule(surface->profile_times);
     if (!surface->gauges.empty()) gauge_times_ = Schedule::every(surface->gauge_interval, scene.end_time);
   }
@@ -92,7 +96,11 @@ OutputSeries<Dim>::OutputSeries(const std::string& directory, const Settings<Dim
   if (const auto& probes = settings_.pressure_probes) {
     std::ostringstream header;
     header << "time_s";
-    for (const auto& x : probes->points) header << ",p_" << x.x() << '_' << x.y() << "_Pa";
+    for (const auto& x : probes->points) {
+      header << ",p";
+      for (int d = 0; d < Dim; ++d) header << '_' << x[d];
+      header << "_Pa";
+    }
     probes_ = std::make_unique<CsvFile>(directory + "/probes.csv", header.str(), resume_at);
     probe_times_ = Schedule::every(probes->interval, scene.end_time);
   }
@@ -107,11 +115,6 @@ OutputSeries<Dim>::OutputSeries(const std::string& directory, const Settings<Dim
 
 template <int Dim>
 void OutputSeries<Dim>::measure(Simulation<Dim>& sim) {
-  if constexpr (Dim == 2) measure_2d(sim);
-}
-
-template <int Dim>
-void OutputSeries<Dim>::measure_2d(Simulation<2>& sim) {
   const double t = sim.time();
   const bool profile = profile_times_.due(t), gauge = gauge_times_.due(t), grid = grid_times_.due(t);
   const bool probe = probe_times_.due(t);
@@ -121,10 +124,11 @@ void OutputSeries<Dim>::measure_2d(Simulation<2>& sim) {
   if (!profile && !gauge && !grid && !probe && sensing.empty()) return;
   // Vorticity first: it refreshes the neighbour list, which may reorder the particles.
   const std::vector<double> omega = grid ? sim.vorticity() : std::vector<double>{};
-  const diagnostics::FluidSampler<2> sampler(sim.particles(), sim.settings().smoothing_kernel());
+  const diagnostics::FluidSampler<Dim> sampler(sim.particles(), sim.settings().smoothing_kernel());
   if (profile) surface_->write_profile(t, sampler);
   if (gauge) surface_->write_gauges(t, sampler);
-  if (grid) write_vorticity_grid(t, sampler, omega);
+  if constexpr (Dim == 2)  // the vorticity grid and the bodies are 2D
+    if (grid) write_vorticity_grid(t, sampler, omega);
   if (probe) {
     // A dry point (fluid fraction below diagnostics::wet_fraction) has no pressure.
     probes_->out() << std::setprecision(10) << t;
@@ -136,8 +140,9 @@ void OutputSeries<Dim>::measure_2d(Simulation<2>& sim) {
     }
     probes_->end_row();
   }
-  for (const std::size_t b : sensing)
-    body_series_[b].pressure->write(t, sim.bodies()[b], sampler, sim.particles().pressure);
+  if constexpr (Dim == 2)
+    for (const std::size_t b : sensing)
+      body_series_[b].pressure->write(t, sim.bodies()[b], sampler, sim.particles().pressure);
 }
 
 template <int Dim>
@@ -164,7 +169,7 @@ void OutputSeries<Dim>::write(Simulation<Dim>& sim) {
 
 // bodies/<name>.csv, and bodies/<name>_NNNNNN.vtp (particles) and _outline_NNNNNN.vtp.
 template <int Dim>
-void OutputSeries<Dim>::write_body(Simulation<2>& sim, std::size_t b) {
+void OutputSeries<Dim>::write_body(Simulation<Dim>& sim, std::size_t b) {
   const auto& body = sim.bodies()[b];
   auto& series = body_series_[b];
   series.csv.write(sim.time(), body);

@@ -107,7 +107,7 @@ class ParticlePieces : public vtkPolyDataAlgorithm {
 
   const ParticleSet<Dim>* particles = nullptr;
   Kind kind = Kind::fluid;
-  const OutputSettings* fields = nullptr;
+  const OutputSettings<Dim>* fields = nullptr;
   std::span<const double> vorticity;  // empty: not written
   IdRange ids;
 
@@ -164,8 +164,9 @@ class ParticlePieces : public vtkPolyDataAlgorithm {
 }  // namespace
 
 template <int Dim>
-void write_particles_vtp(const std::string& path, const ParticleSet<Dim>& p, Kind kind, const OutputSettings& fields,
-                         std::span<const double> vorticity, IdRange ids, std::size_t particles_per_piece) {
+void write_particles_vtp(const std::string& path, const ParticleSet<Dim>& p, Kind kind,
+                         const OutputSettings<Dim>& fields, std::span<const double> vorticity, IdRange ids,
+                         std::size_t particles_per_piece) {
   vtkNew<ParticlePieces<Dim>> source;
   source->particles = &p;
   source->kind = kind;
@@ -179,9 +180,9 @@ void write_particles_vtp(const std::string& path, const ParticleSet<Dim>& p, Kin
   });
 }
 
-template void write_particles_vtp<2>(const std::string&, const ParticleSet<2>&, Kind, const OutputSettings&,
+template void write_particles_vtp<2>(const std::string&, const ParticleSet<2>&, Kind, const OutputSettings<2>&,
                                      std::span<const double>, IdRange, std::size_t);
-template void write_particles_vtp<3>(const std::string&, const ParticleSet<3>&, Kind, const OutputSettings&,
+template void write_particles_vtp<3>(const std::string&, const ParticleSet<3>&, Kind, const OutputSettings<3>&,
                                      std::span<const double>, IdRange, std::size_t);
 
 void write_outline_vtp(const std::string& path, std::span<const Vec<2>> outline, Compression compression) {

@@ -36,28 +36,43 @@ void read_output(JsonObject& root, Settings<Dim>& s) {
     if (!b.is_boolean()) o.fail("boundaries", "expected true or false, found " + describe(b));
     s.output.write_boundaries = b.get<bool>();
   }
-  if constexpr (Dim == 3) {
-    // The fluid sampler behind these measurements is 2D so far.
-    for (const char* key : {"free_surface", "vorticity_grid", "pressure_probes", "still_water_level"})
-      if (o.has(key)) o.fail(key, "this measurement is 2D only so far; a 3D scene cannot ask for it");
-  } else {
-    if (o.has("free_surface")) {
-      JsonObject f = o.object("free_surface");
-      FreeSurfaceOutput surface;
-      if (f.has("profile_times")) surface.profile_times = read_ascending_times(f, "profile_times");
-      surface.profile_from = f.number("profile_from", s.domain.min.x());
-      surface.profile_to = f.number("profile_to", s.domain.max.x());
-      if (!(surface.profile_to > surface.profile_from))
-        f.fail("profile_to", "expected profile_to > profile_from (" + std::to_string(surface.profile_from) +
-                                 " m), found " + std::to_string(surface.profile_to) + " m");
-      surface.profile_spacing = f.positive("profile_spacing", 0.5 * s.particle_spacing);
-      if (f.has("gauges")) surface.gauges = read_numbers(f.at("gauges"), f.path_of("gauges"), s.file);
-      surface.gauge_interval = f.positive("gauge_interval", s.output.interval);
-      if (surface.profile_times.empty() && surface.gauges.empty())
-        throw InputError(s.file, f.path(), "expected \"profile_times\" or \"gauges\" (or both), found neither");
-      f.finish();
-      s.output.free_surface = surface;
+  if (o.has("free_surface")) {
+    JsonObject f = o.object("free_surface");
+    FreeSurfaceOutput<Dim> surface;
+    if (f.has("profile_times")) {
+      if constexpr (Dim == 3) f.fail("profile_times", "profiles are 2D only so far; a 3D scene can have gauges");
+      surface.profile_times = read_ascending_times(f, "profile_times");
     }
+    surface.profile_from = f.number("profile_from", s.domain.min.x());
+    surface.profile_to = f.number("profile_to", s.domain.max.x());
+    if (!(surface.profile_to > surface.profile_from))
+      f.fail("profile_to", "expected profile_to > profile_from (" + std::to_string(surface.profile_from) +
+                               " m), found " + std::to_string(surface.profile_to) + " m");
+    surface.profile_spacing = f.positive("profile_spacing", 0.5 * s.particle_spacing);
+    if (f.has("gauges")) {
+      if constexpr (Dim == 2)
+        surface.gauges = read_numbers(f.at("gauges"), f.path_of("gauges"), s.file);
+      else  // (x, z) of each vertical line
+        surface.gauges = as_points<2>(f.at("gauges"), f.path_of("gauges"), s.file, 1);
+    }
+    surface.gauge_interval = f.positive("gauge_interval", s.output.interval);
+    if (surface.profile_times.empty() && surface.gauges.empty())
+      throw InputError(s.file, f.path(), "expected \"profile_times\" or \"gauges\" (or both), found neither");
+    f.finish();
+    s.output.free_surface = surface;
+  }
+  if (o.has("pressure_probes")) {
+    JsonObject p = o.object("pressure_probes");
+    PressureProbesOutput<Dim> probes;
+    probes.points = as_points<Dim>(p.at("points"), p.path_of("points"), s.file, 1);
+    probes.interval = p.positive("interval", s.output.interval);
+    p.finish();
+    s.output.pressure_probes = probes;
+  }
+  if constexpr (Dim == 3) {
+    for (const char* key : {"vorticity_grid", "still_water_level"})
+      if (o.has(key)) o.fail(key, "this output is 2D only so far; a 3D scene cannot ask for it");
+  } else {
     if (o.has("vorticity_grid")) {
       JsonObject g = o.object("vorticity_grid");
       VorticityGridOutput grid;
@@ -71,14 +86,6 @@ void read_output(JsonObject& root, Settings<Dim>& s) {
                               describe(g.raw().value("spacing", json(grid.spacing))));
       g.finish();
       s.output.vorticity_grid = grid;
-    }
-    if (o.has("pressure_probes")) {
-      JsonObject p = o.object("pressure_probes");
-      PressureProbesOutput probes;
-      probes.points = as_points<2>(p.at("points"), p.path_of("points"), s.file, 1);
-      probes.interval = p.positive("interval", s.output.interval);
-      p.finish();
-      s.output.pressure_probes = probes;
     }
     if (o.has("still_water_level")) s.output.still_water_level = o.number("still_water_level");
   }

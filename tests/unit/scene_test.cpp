@@ -257,8 +257,15 @@ TEST(Scene3d, TwoDimensionalKeysAreRefusedWithAMessage) {
   EXPECT_EQ(error_of_3d(scene), "test.json: /bodies: rigid bodies are 2D so far; a 3D scene cannot have them");
   scene = minimal_scene_3d();
   scene["output"]["pressure_probes"] = json::parse(R"({"points": [[0.5, 0.1, 0.1]]})");
+  scene["output"]["free_surface"] = json::parse(R"({"gauges": [[0.5, 0.1]]})");
+  EXPECT_EQ(error_of_3d(scene), "(no error)");
+  scene["output"]["free_surface"]["profile_times"] = json::parse("[0.1]");
   EXPECT_EQ(error_of_3d(scene),
-            "test.json: /output/pressure_probes: this measurement is 2D only so far; a 3D scene cannot ask for it");
+            "test.json: /output/free_surface/profile_times: profiles are 2D only so far; a 3D scene can have gauges");
+  scene = minimal_scene_3d();
+  scene["output"]["vorticity_grid"] = json::parse(R"({"times": [0.1]})");
+  EXPECT_EQ(error_of_3d(scene),
+            "test.json: /output/vorticity_grid: this output is 2D only so far; a 3D scene cannot ask for it");
   scene = minimal_scene_3d();
   scene["fluid"][0]["velocity"] = json::parse(R"([0, 0])");
   EXPECT_EQ(error_of_3d(scene),

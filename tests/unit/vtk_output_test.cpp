@@ -29,7 +29,7 @@ TEST(VtkOutput, FluidFrameReadsBackWithVtk) {
   const std::string dir = testing::TempDir() + "impulse_vtk";
   std::filesystem::create_directories(dir);
   const std::string file = dir + "/fluid_000000.vtp";
-  output::write_particles_vtp(file, p, Kind::fluid, OutputSettings{});
+  output::write_particles_vtp(file, p, Kind::fluid, OutputSettings<2>{});
 
   vtkNew<vtkXMLPolyDataReader> reader;
   reader->SetFileName(file.c_str());
@@ -77,7 +77,7 @@ TEST(VtkOutput, EveryCompressionReadsBackTheSameValues) {
                                                        {Compression::zlib, "vtkZLibDataCompressor"},
                                                        {Compression::none, nullptr}};
   for (const auto& [compression, compressor] : cases) {
-    OutputSettings fields;
+    OutputSettings<2> fields;
     fields.compression = compression;
     const std::string file = dir + "/fluid_" + std::to_string(static_cast<int>(compression)) + ".vtp";
     output::write_particles_vtp(file, p, Kind::fluid, fields);
@@ -112,7 +112,7 @@ TEST(VtkOutput, WritesTheSelectedRegistryFieldsInOrder) {
   const std::vector<double> vorticity{0.5, -1.5};
   const std::string dir = testing::TempDir() + "impulse_vtk_fields";
   std::filesystem::create_directories(dir);
-  auto read = [&](const OutputSettings& fields) {
+  auto read = [&](const OutputSettings<2>& fields) {
     const std::string file = dir + "/fluid.vtp";
     output::write_particles_vtp(file, p, Kind::fluid, fields, vorticity);
     vtkNew<vtkXMLPolyDataReader> reader;
@@ -131,10 +131,10 @@ TEST(VtkOutput, WritesTheSelectedRegistryFieldsInOrder) {
     }
     return names;
   };
-  OutputSettings all;
+  OutputSettings<2> all;
   all.vorticity = true;
   EXPECT_EQ(read(all), (std::vector<std::string>{"velocity", "pressure", "density", "id", "vorticity"}));
-  OutputSettings some;
+  OutputSettings<2> some;
   some.velocity = some.pressure = false;
   EXPECT_EQ(read(some), (std::vector<std::string>{"density", "id"}));
   EXPECT_FALSE(some.selected("position"));  // a field the frames never write
@@ -148,7 +148,7 @@ TEST(VtkOutput, FrameInPiecesReadsBackWhole) {
   const std::string dir = testing::TempDir() + "impulse_vtk_pieces";
   std::filesystem::create_directories(dir);
   const std::string file = dir + "/fluid_000000.vtp";
-  output::write_particles_vtp(file, p, Kind::fluid, OutputSettings{}, {}, {}, 300);
+  output::write_particles_vtp(file, p, Kind::fluid, OutputSettings<2>{}, {}, {}, 300);
   std::ifstream raw(file, std::ios::binary);
   std::stringstream text;
   text << raw.rdbuf();
@@ -186,7 +186,7 @@ TEST(VtkOutput, BodyParticlesAndOutlineReadBackWithVtk) {
   for (int i = 0; i < 5; ++i) p.add(Vec<2>(0.1 * i, 0.0), Vec<2>::Zero(), 1000.0, 0.4, Kind::body);
   const std::string dir = testing::TempDir() + "impulse_vtk_body";
   std::filesystem::create_directories(dir);
-  output::write_particles_vtp(dir + "/box_000000.vtp", p, Kind::body, OutputSettings{}, {}, {1, 4});
+  output::write_particles_vtp(dir + "/box_000000.vtp", p, Kind::body, OutputSettings<2>{}, {}, {1, 4});
   const std::vector<Vec<2>> square{Vec<2>(0, 0), Vec<2>(1, 0), Vec<2>(1, 1), Vec<2>(0, 1)};
   output::write_outline_vtp(dir + "/box_outline_000000.vtp", square);
 

@@ -44,18 +44,37 @@ void expect_still_water_at_rest(const std::string& scene, double dp, const std::
     ++bottom;
   }
   const double relative = (bottom_pressure - bottom_expected) / bottom_expected;
+  // The sampler at the tank's middle (x = 0.25 m in 3D, at mid-width): the surface where the
+  // fluid fraction is 1/2, and the pressure at mid-depth, from the final state.
+  const diagnostics::FluidSampler<Dim> sampler(p, sim.settings().smoothing_kernel());
+  Horizontal<Dim> middle;
+  Vec<Dim> mid_depth = Vec<Dim>::Zero();
+  if constexpr (Dim == 2) {
+    middle = 0.5;
+    mid_depth = Vec<2>(0.5, 0.5 * depth);
+  } else {
+    middle = Vec<2>(0.25, 0.1);
+    mid_depth = Vec<3>(0.25, 0.5 * depth, 0.1);
+  }
+  const double level = sampler.surface_by_fluid_fraction(middle);
+  const double probe = sampler.interpolate(mid_depth, p.pressure, diagnostics::wet_fraction);
+  const double probe_expected = sim.settings().reference_density * g * 0.5 * depth;
   std::printf(
       "still water %dD, %s, dp = %.3f m (%zu fluid particles), %lld steps to t = %.3f s: max speed %.3e m/s "
-      "(%.2f %% of sqrt(g d)), bottom-row pressure %.1f Pa vs hydrostatic %.1f Pa (%+.2f %%), %d particles\n",
+      "(%.2f %% of sqrt(g d)), bottom-row pressure %.1f Pa vs hydrostatic %.1f Pa (%+.2f %%), %d particles; "
+      "surface %.4f m, mid-depth pressure %.1f Pa vs %.1f Pa (%+.2f %%)\n",
       Dim, time_override.empty() ? "the scene's integrator" : time_override.c_str(), dp, fluid_at_start,
       static_cast<long long>(sim.step_count()), sim.time(), max_speed, 100 * max_speed / std::sqrt(g * depth),
-      bottom_pressure / bottom, bottom_expected / bottom, 100 * relative, bottom);
+      bottom_pressure / bottom, bottom_expected / bottom, 100 * relative, bottom, level, probe, probe_expected,
+      100 * (probe / probe_expected - 1.0));
   EXPECT_EQ(p.count(Kind::fluid), fluid_at_start);
   EXPECT_EQ(sim.removed_particles(), 0);
   EXPECT_EQ(sim.fluid_inside_walls(), 0u);
   EXPECT_GE(bottom, 40);
   EXPECT_LT(max_speed, 0.01 * std::sqrt(g * depth));
   EXPECT_LT(std::abs(relative), pressure_bound);
+  EXPECT_NEAR(level, depth, 0.5 * dp) << "the surface to within half a particle spacing";
+  EXPECT_NEAR(probe, probe_expected, pressure_bound * probe_expected);
 }
 
 }  // namespace

@@ -30,10 +30,6 @@ namespace impulse::diagnostics {
 // the air (0). A tenth of a full neighbourhood: a point the fluid only touches.
 inline constexpr double wet_fraction = 0.1;
 
-// A place across gravity (y is up): x in 2D, (x, z) in 3D.
-template <int Dim>
-using Horizontal = std::conditional_t<Dim == 2, double, Vec<2>>;
-
 template <int Dim>
 class FluidSampler {
  public:

@@ -33,7 +33,8 @@ namespace impulse {
 
 // The passes the run adds to the step's (Simulation::pipeline): frames at output times, the
 // measurements a scene asks for, and the vorticity only when a field or the grid needs it.
-std::vector<PipelinePass> output_pipeline(const OutputSettings& output);
+template <int Dim>
+std::vector<PipelinePass> output_pipeline(const OutputSettings<Dim>& output);
 
 }  // namespace impulse
 
@@ -43,8 +44,8 @@ namespace impulse::output {
 // scene's /output/directory if not. Returns `directory`.
 std::string prepare_output_directory(const std::string& directory, const std::string& scene_file);
 
-// Bodies, the free-surface measurements, the vorticity grid and the probes are 2D: a 3D series
-// writes the particle frames and diagnostics.csv.
+// Bodies, surface profiles and the vorticity grid are 2D: a 3D series writes the particle frames,
+// diagnostics.csv, the surface gauges and the probes.
 template <int Dim>
 class OutputSeries {
  public:
@@ -65,8 +66,7 @@ class OutputSeries {
   void write(Simulation<Dim>& sim);
 
  private:
-  void measure_2d(Simulation<2>& sim);
-  void write_body(Simulation<2>& sim, std::size_t b);
+  void write_body(Simulation<Dim>& sim, std::size_t b);
   void write_vorticity_grid(double time, const diagnostics::FluidSampler<2>& sampler, std::span<const double> omega);
 
   struct BodySeries {
@@ -78,12 +78,12 @@ class OutputSeries {
   };
   std::vector<BodySeries> body_series_;
   std::string directory_;
-  OutputSettings settings_;
+  OutputSettings<Dim> settings_;
   PvdCollection fluid_;
   PvdCollection boundary_;
   DiagnosticsCsv<Dim> diagnostics_;
   int frame_;
-  std::unique_ptr<SurfaceCsv> surface_;
+  std::unique_ptr<SurfaceCsv<Dim>> surface_;
   Schedule profile_times_, gauge_times_, grid_times_, probe_times_;
   std::unique_ptr<CsvFile> probes_;
   std::unique_ptr<PvdCollection> grid_;

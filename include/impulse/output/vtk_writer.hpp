@@ -27,11 +27,11 @@ struct IdRange {
 // reader and ParaView join them): a frame never copies every particle at once.
 template <int Dim>
 void write_particles_vtp(const std::string& path, const ParticleSet<Dim>& particles, Kind kind,
-                         const OutputSettings& fields, std::span<const double> vorticity = {}, IdRange ids = {},
+                         const OutputSettings<Dim>& fields, std::span<const double> vorticity = {}, IdRange ids = {},
                          std::size_t particles_per_piece = 200000);
-extern template void write_particles_vtp<2>(const std::string&, const ParticleSet<2>&, Kind, const OutputSettings&,
+extern template void write_particles_vtp<2>(const std::string&, const ParticleSet<2>&, Kind, const OutputSettings<2>&,
                                             std::span<const double>, IdRange, std::size_t);
-extern template void write_particles_vtp<3>(const std::string&, const ParticleSet<3>&, Kind, const OutputSettings&,
+extern template void write_particles_vtp<3>(const std::string&, const ParticleSet<3>&, Kind, const OutputSettings<3>&,
                                             std::span<const double>, IdRange, std::size_t);
 
 // A closed outline (a body's surface) as one polyline cell.

@@ -58,12 +58,13 @@ struct WallSpec {
   int layers = 3;
 };
 
-// Free-surface measurements (diagnostics/fluid_sampler.hpp states the method).
+// Free-surface measurements (diagnostics/fluid_sampler.hpp states the method). Profiles are 2D.
+template <int Dim>
 struct FreeSurfaceOutput {
   std::vector<double> profile_times;            // s, ascending: surface_profiles.csv
   double profile_from = 0.0, profile_to = 0.0;  // x range of a profile, m
   double profile_spacing = 0.0;                 // m between profile points
-  std::vector<double> gauges;                   // x of fixed gauges, m: surface_gauges.csv
+  std::vector<Horizontal<Dim>> gauges;          // x (3D: x, z) of fixed gauges, m: surface_gauges.csv
   double gauge_interval = 0.0;                  // s between gauge rows
 };
 
@@ -75,9 +76,10 @@ struct VorticityGridOutput {
 };
 
 // Pressure at fixed points over time (probes.csv), Shepard-interpolated from the fluid.
+template <int Dim>
 struct PressureProbesOutput {
-  std::vector<Vec<2>> points;  // m
-  double interval = 0.0;       // s between rows
+  std::vector<Vec<Dim>> points;  // m
+  double interval = 0.0;         // s between rows
 };
 
 // Loads on one body beyond its force and torque (bodies/<name>.csv, bodies/<name>_pressure.csv).
@@ -95,6 +97,8 @@ struct BodyLoadsOutput {
 // three since 2016 (older ones need zlib).
 enum class Compression { lz4, zlib, none };
 
+// The vorticity grid and the bodies' loads are 2D.
+template <int Dim>
 struct OutputSettings {
   std::string directory;
   Compression compression = Compression::lz4;
@@ -102,9 +106,9 @@ struct OutputSettings {
   bool velocity = true, pressure = true, density = true, id = true;
   bool vorticity = false;  // computed only when asked for
   bool write_boundaries = true;
-  std::optional<FreeSurfaceOutput> free_surface;
+  std::optional<FreeSurfaceOutput<Dim>> free_surface;
   std::optional<VorticityGridOutput> vorticity_grid;
-  std::optional<PressureProbesOutput> pressure_probes;
+  std::optional<PressureProbesOutput<Dim>> pressure_probes;
   std::optional<double> still_water_level;            // m: body CSVs add penetration = level - lowest point
   std::map<std::string, BodyLoadsOutput> body_loads;  // by body name, for the bodies that ask
 
@@ -160,7 +164,7 @@ struct Settings {
   std::vector<FluidRegion<Dim>> fluid;
   std::vector<WallSpec<Dim>> walls;
   std::vector<bodies::BodySpec> bodies;  // rigid bodies (2D)
-  OutputSettings output;
+  OutputSettings<Dim> output;
   double particle_shifting = 0.0;       // A of D = A h U_max dt; 0: off
   double density_band = 0.1;            // stop when |rho/rho0 - 1| exceeds this (fluid)
   double neighbour_skin = 0.25;         // Verlet-list skin, in units of h
