@@ -237,6 +237,18 @@ TEST(Scene3d, LatticeFillsTheBoxAndWallsSurroundIt) {
   EXPECT_EQ(scene::wall_points(slab).size(), 3u * 56u * 20u + 2u * 3u * 30u * 20u);
 }
 
+// A sphere of fluid: the lattice points inside it, as many as its volume holds cells (to the
+// surface's share of half-filled cells, about 3 dp / r = 10 % here) and none outside.
+TEST(Scene3d, SphereRegionHoldsItsVolume) {
+  json scene = minimal_scene_3d();
+  scene["fluid"][0] = json::parse(R"({"sphere": {"center": [0.5, 0.3, 0.1], "radius": 0.08}})");
+  const auto s = parse_scene<3>(scene, "test.json");
+  const auto fluid = scene::fluid_points(s, scene::wall_points(s));
+  const double cells = 4.0 / 3.0 * pi * std::pow(0.08 / 0.02, 3);
+  EXPECT_NEAR(static_cast<double>(fluid.position.size()), cells, 0.1 * cells);
+  for (const auto& x : fluid.position) EXPECT_LE((x - Vec<3>(0.5, 0.3, 0.1)).norm(), 0.08 + 1e-12);
+}
+
 TEST(Scene3d, TwoDimensionalKeysAreRefusedWithAMessage) {
   auto error_of_3d = [](const json& scene) {
     try {
