@@ -17,8 +17,10 @@ std::unique_ptr<BulletWorld> make_bullet_world(const Settings<2>& settings, std:
   auto bullet = std::make_unique<BulletWorld>(settings.gravity, 0.1 * dp, 0.5 * dp);
   for (const auto& wall : settings.walls) {
     const double thickness = std::max(0.05, wall.layers * dp);
-    const auto slabs = wall.tank ? tank_slabs(wall.tank->min, wall.tank->max, thickness)
-                                 : polyline_slabs(wall.polyline, wall.solid_on_right, thickness);
+    const auto slabs = wall.tank    ? tank_slabs(wall.tank->min, wall.tank->max, thickness)
+                       : wall.block ? std::vector<WallSlab>{{0.5 * (wall.block->min + wall.block->max), 0.0,
+                                                             0.5 * (wall.block->max - wall.block->min)}}
+                                    : polyline_slabs(wall.polyline, wall.solid_on_right, thickness);
     for (const auto& slab : slabs) bullet->add_static_box(slab.centre, slab.angle, slab.half_size);
   }
   for (std::size_t b = 0; b < bodies.size(); ++b)

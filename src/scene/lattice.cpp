@@ -116,6 +116,31 @@ void add_tank_points(const Box<Dim>& tank, int layers, double dp, const std::arr
   }
 }
 
+// A block's boundary layers: the cell centres of the box divided into round(size / dp) cells per
+// axis, those within `layers` cells of a face (all of them when the box is that thin).
+template <int Dim>
+void add_block_points(const Box<Dim>& block, int layers, double dp, std::vector<Vec<Dim>>& out) {
+  std::array<int, Dim> cells{};
+  Vec<Dim> spacing;
+  for (int d = 0; d < Dim; ++d) {
+    cells[d] = std::max(1, static_cast<int>(std::round((block.max[d] - block.min[d]) / dp)));
+    spacing[d] = (block.max[d] - block.min[d]) / cells[d];
+  }
+  for (std::array<int, Dim> i{};;) {
+    bool near_face = false;
+    for (int d = 0; d < Dim; ++d) near_face = near_face || i[d] < layers || i[d] >= cells[d] - layers;
+    if (near_face) {
+      Vec<Dim> x;
+      for (int d = 0; d < Dim; ++d) x[d] = block.min[d] + (i[d] + 0.5) * spacing[d];
+      out.push_back(x);
+    }
+    int d = 0;
+    while (d < Dim && i[d] == cells[d] - 1) i[d] = 0, ++d;
+    if (d == Dim) return;
+    ++i[d];
+  }
+}
+
 // visit(region, p) for each point fluid_points keeps, in its order (x fastest, the last axis
 // slowest), until visit returns false.
 template <int Dim, class Visit>
@@ -173,6 +198,7 @@ void for_each_fluid_point(const Settings<Dim>& s, const std::vector<Vec<Dim>>& w
       if constexpr (Dim == 2)
         if (keep && !region.polygon.empty()) keep = point_in_polygon(p, region.polygon);
       keep = keep && taken.insert(key).second && !near_wall.any_within(p, 0.5 * dp);
+      for (const auto& wall : s.walls) keep = keep && !(wall.block && wall.block->contains(p));
       if constexpr (Dim == 2)
         for (const auto& body : s.bodies) keep = keep && !bodies::contains(body.shape, p);
       if (keep && !visit(region, p)) return;
@@ -204,6 +230,7 @@ std::vector<Vec<Dim>> wall_points(const Settings<Dim>& s) {
   std::vector<Vec<Dim>> candidates;
   for (const auto& wall : s.walls) {
     if (wall.tank) add_tank_points<Dim>(*wall.tank, wall.layers, dp, s.periodic, candidates);
+    if (wall.block) add_block_points<Dim>(*wall.block, wall.layers, dp, candidates);
     if constexpr (Dim == 2)
       for (std::size_t i = 0; i + 1 < wall.polyline.size(); ++i)
         add_layered_segment(wall.polyline[i], wall.polyline[i + 1], wall.solid_on_right, 0, wall.layers, dp,

@@ -148,7 +148,8 @@ void read_fluid(JsonObject& root, Settings<Dim>& s) {
   }
 }
 
-// Tanks (a floor at the lowest y and side walls, open at the top) and, in 2D, polylines. Along a
+// Tanks (a floor at the lowest y and side walls, open at the top), boxes (solid blocks) and, in
+// 2D, polylines. Along a
 // periodic axis a tank has no side walls and spans the domain, so its floor closes on itself.
 template <int Dim>
 void read_walls(JsonObject& root, Settings<Dim>& s) {
@@ -161,10 +162,13 @@ void read_walls(JsonObject& root, Settings<Dim>& s) {
     WallSpec<Dim> wall;
     wall.json_path = o.path();
     const bool polyline = Dim == 2 && o.has("polyline");
-    if (o.has("tank") == polyline)
+    if (int(o.has("tank")) + int(o.has("box")) + int(polyline) != 1)
       throw InputError(s.file, o.path(),
-                       Dim == 2 ? "expected exactly one of \"tank\" or \"polyline\", found " + describe(list[k])
-                                : "expected a \"tank\" (walls from meshes are to come), found " + describe(list[k]));
+                       Dim == 2
+                           ? "expected exactly one of \"tank\", \"box\" or \"polyline\", found " + describe(list[k])
+                           : "expected exactly one of \"tank\" or \"box\" (walls from meshes are to come), found " +
+                                 describe(list[k]));
+    if (o.has("box")) wall.block = read_box<Dim>(o, "box");
     if (o.has("tank")) {
       wall.tank = read_box<Dim>(o, "tank");
       if (s.periodic[1])
@@ -182,7 +186,7 @@ void read_walls(JsonObject& root, Settings<Dim>& s) {
                                std::to_string(wall.tank->max[d]) + " m");
       }
     } else if constexpr (Dim == 2) {
-      wall.polyline = scene::as_points<Dim>(o.at("polyline"), o.path_of("polyline"), s.file, 2);
+      if (!wall.block) wall.polyline = scene::as_points<Dim>(o.at("polyline"), o.path_of("polyline"), s.file, 2);
       wall.solid_on_right = scene::read_option(o, options::solid_side);
     }
     wall.layers = o.integer("layers", 3, 1, 10);
@@ -239,8 +243,9 @@ Settings<Dim> parse_scene(const json& scene, const std::string& file) {
                          scene.at("particle_spacing").dump() + " m");
   double wall_particles = 0.0;  // layers x the area of every face of a tank, and polyline lengths
   for (const auto& w : s.walls) {
-    if (w.tank) {
-      const Vec<Dim> outer = (w.tank->max - w.tank->min).array() + 2.0 * w.layers * dp;
+    for (const auto& box : {w.tank, w.block}) {
+      if (!box) continue;
+      const Vec<Dim> outer = (box->max - box->min).array() + 2.0 * w.layers * dp;
       for (int d = 0; d < Dim; ++d) wall_particles += 2.0 * w.layers * outer.prod() / outer[d] / std::pow(dp, Dim - 1);
     }
     for (std::size_t k = 0; k + 1 < w.polyline.size(); ++k)

@@ -249,6 +249,27 @@ TEST(Scene3d, SphereRegionHoldsItsVolume) {
   for (const auto& x : fluid.position) EXPECT_LE((x - Vec<3>(0.5, 0.3, 0.1)).norm(), 0.08 + 1e-12);
 }
 
+// A block (a solid box) in the 3D tank: its layers lie inside its faces on its own lattice,
+// no fluid point inside it or within dp/2 of its layers, and the fluid keeps dp from them.
+TEST(Scene3d, BlockWallHasLayersInsideItsFaces) {
+  json scene = minimal_scene_3d();
+  scene["walls"].push_back(json::parse(R"({"box": {"min": [0.4, 0, 0.04], "max": [0.6, 0.12, 0.16]}, "layers": 2})"));
+  const auto s = parse_scene<3>(scene, "test.json");
+  const auto walls = scene::wall_points(s);
+  // Tank as before; block 10 x 6 x 6 cells, all but the 6 x 2 x 2 core within 2 cells of a face.
+  const std::size_t tank = 3u * 56u * 16u + 2u * 3u * 30u * 16u + 2u * 3u * 30u * 50u;
+  EXPECT_EQ(walls.size(), tank + 10u * 6u * 6u - 6u * 2u * 2u);
+  const auto fluid = scene::fluid_points(s, walls);
+  double closest = 1e9;
+  for (const auto& f : fluid.position) {
+    EXPECT_FALSE(s.walls[1].block->contains(f)) << f.transpose();
+    for (std::size_t w = tank; w < walls.size(); ++w) closest = std::min(closest, (f - walls[w]).norm());
+  }
+  EXPECT_NEAR(closest, 0.02, 1e-12);
+  // The block's faces lie on the fluid lattice's cell faces: exactly its 10 x 6 x 6 cells are left out.
+  EXPECT_EQ(fluid.position.size(), 50u * 20u * 10u - 10u * 6u * 6u);
+}
+
 TEST(Scene3d, TwoDimensionalKeysAreRefusedWithAMessage) {
   auto error_of_3d = [](const json& scene) {
     try {
@@ -262,7 +283,8 @@ TEST(Scene3d, TwoDimensionalKeysAreRefusedWithAMessage) {
   EXPECT_EQ(error_of_3d(scene), "(no error)");
   scene["walls"][0] = json::parse(R"({"polyline": [[0, 0], [1, 0]]})");
   EXPECT_EQ(error_of_3d(scene),
-            "test.json: /walls/0: expected a \"tank\" (walls from meshes are to come), found the object "
+            "test.json: /walls/0: expected exactly one of \"tank\" or \"box\" (walls from meshes are to come), found "
+            "the object "
             "{\"polyline\":[[0,0],[1,0]]}");
   scene = minimal_scene_3d();
   scene["bodies"] = json::parse(R"([{"name": "box"}])");

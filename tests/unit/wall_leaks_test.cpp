@@ -39,6 +39,20 @@ TEST(WallLeaks, PolylineSolidSide) {
             1u);  // walls' own particles do not count
 }
 
+// A block (a solid box): anywhere inside it deeper than its first row.
+TEST(WallLeaks, BlockInsideBeyondTheFirstRow) {
+  WallSpec<3> block;
+  block.block = Box<3>{Vec<3>(0.4, 0.0, 0.3), Vec<3>(0.6, 0.16, 0.7)};
+  block.layers = 3;
+  const double dp = 0.01;
+  const std::array<bool, 3> closed{};
+  EXPECT_TRUE(boundaries::inside_wall<3>(block, closed, dp, {0.5, 0.08, 0.5}));     // its core
+  EXPECT_TRUE(boundaries::inside_wall<3>(block, closed, dp, {0.59, 0.08, 0.5}));    // past the first row
+  EXPECT_FALSE(boundaries::inside_wall<3>(block, closed, dp, {0.597, 0.08, 0.5}));  // before it
+  EXPECT_FALSE(boundaries::inside_wall<3>(block, closed, dp, {0.62, 0.08, 0.5}));   // in front of the face
+  EXPECT_FALSE(boundaries::inside_wall<3>(block, closed, dp, {0.5, 0.2, 0.5}));     // above it
+}
+
 // In 3D a tank has four side walls; the x walls reach over the z walls' layers, and along a
 // periodic z there are no z walls.
 TEST(WallLeaks, TankIn3dAndAlongAPeriodicAxis) {

@@ -1,8 +1,8 @@
 #pragma once
 // A leak check: fluid particles that have gone through a wall. A fluid particle counts as inside
 // a wall when it lies deeper in the wall than the wall's first row of boundary particles (dp/2
-// behind the surface) and within the wall's layers: a tank's floor and sides, or the solid side
-// of a polyline segment. 0 in a sound run.
+// behind the surface) and within the wall's layers: a tank's floor and sides, the solid side
+// of a polyline segment, or anywhere inside a block. 0 in a sound run.
 #include <array>
 #include <cmath>
 #include <cstddef>
@@ -36,10 +36,17 @@ bool inside_tank(const Box<Dim>& t, const std::array<bool, Dim>& periodic, doubl
   return false;
 }
 
+// Inside a block deeper than its first row: more than dp/2 from every face.
+template <int Dim>
+bool inside_block(const Box<Dim>& b, double first_row, const Vec<Dim>& x) {
+  return (x.array() > b.min.array() + first_row).all() && (x.array() < b.max.array() - first_row).all();
+}
+
 template <int Dim>
 bool inside_wall(const WallSpec<Dim>& wall, const std::array<bool, Dim>& periodic, double dp, const Vec<Dim>& x) {
   const double thickness = wall.layers * dp, first_row = 0.5 * dp;
   if (wall.tank) return inside_tank<Dim>(*wall.tank, periodic, thickness, first_row, x);
+  if (wall.block) return inside_block<Dim>(*wall.block, first_row, x);
   if constexpr (Dim == 2)
     for (std::size_t i = 0; i + 1 < wall.polyline.size(); ++i) {
       const Vec<2> a = wall.polyline[i], along = wall.polyline[i + 1] - a;

@@ -38,7 +38,8 @@ std::vector<Vec<Dim>> keep_apart(const std::vector<Vec<Dim>>& candidates, double
 // Boundary particles of every wall: layer k sits (k + 1/2) dp outside the wall's face, so the
 // fluid's first row, dp/2 inside, is dp from the walls' first row. A tank's floor is its lowest y,
 // its side walls face the other axes but the periodic ones; floor layers reach under the side
-// walls' layers, so corners are filled.
+// walls' layers, so corners are filled. A block's layers lie inside its faces, on a lattice of
+// its own that fits the box (round(size / dp) cells per axis).
 template <int Dim>
 std::vector<Vec<Dim>> wall_points(const Settings<Dim>& settings);
 

@@ -53,6 +53,7 @@ template <int Dim>
 struct WallSpec {
   std::string json_path;
   std::optional<Box<Dim>> tank;    // bottom and side walls around this box (open top)
+  std::optional<Box<Dim>> block;   // or a solid box (an obstacle): layers inside its faces
   std::vector<Vec<Dim>> polyline;  // or a polyline, e.g. a slope
   bool solid_on_right = true;      // polyline: side of the travel direction the layers go
   int layers = 3;
