@@ -19,6 +19,8 @@ Cases and their error against the reference (the data in tests/data, provenance 
                   (tools/compare_slamming.py cylinder)
   wedge_slamming  |F / (rho V^3 t) / 13.83 - 1| over 0.03-0.05 s, the similarity solution's force
                   (tools/compare_slamming.py wedge)
+  spheric_test2   3D: the mean over the gauges H1-H4 of the RMS height difference against Kleefsman et al.
+                  (2005) over 0-2 s, over the column's 0.55 m (tools/compare_spheric_test2.py)
 Variants: default (the scene's own methods), quadratic (kernel), laminar_sps (viscosity),
 laminar_sps_corrected (laminar + SPS with the Bonet-Lok correction), pc_cfl_0.4 (the predictor-corrector
 at CFL 0.4, the largest stable step of the stability maps), pc_cfl_0.4_c0_x0.75 (the same with three
@@ -59,6 +61,7 @@ ROOT = os.path.join(TOOLS, "..")
 sys.path.insert(0, TOOLS)
 import compare_cases  # noqa: E402  (reference readers and the case measures)
 import compare_slamming  # noqa: E402  (the slamming measures)
+import compare_spheric_test2  # noqa: E402  (the SPHERIC Test 2 measures)
 import stress_stability  # noqa: E402  (the speed of sound of a scene, scaled)
 
 G = 9.81
@@ -75,6 +78,7 @@ CASES = {
     "cylinder_slamming": {"scene": "cylinder_slamming_2d", "dp": 0.005, "end": 0.0726,
                           "set": ["/output/interval=0.0002"]},
     "wedge_slamming": {"scene": "wedge_slamming_2d", "dp": 0.005, "end": 0.06, "set": []},
+    "spheric_test2": {"scene": "spheric_test2_3d", "dp": 0.0275, "end": 2.0, "set": ["/output/interval=0.5"]},
 }
 SPACING_FACTORS = [2.0, math.sqrt(2.0), 1.0]
 VARIANTS = {
@@ -195,7 +199,9 @@ def error_wedge_slamming(run, dp):
 ERRORS = {"elliptic_drop": error_elliptic_drop, "dam_break": lambda run, dp: error_dam_break(run, dp, 0.05715),
           "dam_break_dualsphysics": lambda run, dp: error_dam_break(run, dp, 1.0), "cylinder": error_cylinder,
           "scott_russell": error_scott_russell, "wedge": error_wedge,
-          "cylinder_slamming": error_cylinder_slamming, "wedge_slamming": error_wedge_slamming}
+          "cylinder_slamming": error_cylinder_slamming, "wedge_slamming": error_wedge_slamming,
+          "spheric_test2": lambda run, dp: float(np.mean(compare_spheric_test2.height_errors(run, 2.0))) /
+          compare_spheric_test2.COLUMN_HEIGHT}
 
 
 def particle_count(binary, scene, overrides):

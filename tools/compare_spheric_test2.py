@@ -68,6 +68,14 @@ def rms_on(t_ref, ref, t_run, run, until):
     return float(np.sqrt(np.mean((np.interp(t_ref[keep], t_run, run) - ref[keep]) ** 2)))
 
 
+def height_errors(run, until=None):
+    """RMS difference (m) of H1-H4 against the experiment over 0 <= t <= until (default: the run's end, at most 6 s)."""
+    exp_h, _ = experiment()
+    (tg, heights), _ = run_series(run)
+    until = min(until or 6.0, tg[-1])
+    return [rms_on(exp_h["time_s"], exp_h[f"h_x{x}_m"], tg, heights[k], until) for k, x in enumerate(GAUGE_X)]
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("runs", nargs="+", help="LABEL=RUN_DIRECTORY")
@@ -96,7 +104,7 @@ def main():
     for label, run in runs:
         (tg, heights), (tq, pressures) = run_series(run)
         until = min(args.until or 6.0, tg[-1], tq[-1])
-        rms_h = [rms_on(t_h, exp_heights[k], tg, heights[k], until) for k in range(4)]
+        rms_h = height_errors(run, until)
         rms_p = [rms_on(t_p, exp_pressures[k], tq, pressures[k], until) for k in range(8)]
         height_rows.append([label, f"{until:.2f}"] + [f"{e:.4f} ({100 * e / COLUMN_HEIGHT:.1f} %)" for e in rms_h])
         pressure_rows.append([label, f"{until:.2f}"] + [f"{e / 1000:.2f}" for e in rms_p])
