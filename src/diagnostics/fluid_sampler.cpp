@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "impulse/grid_index.hpp"
+
 namespace impulse::diagnostics {
 
 template <int Dim>
@@ -72,17 +74,14 @@ void FluidSampler<Dim>::for_each_near(const Kernel& kernel, const Vec<Dim>& x, F
     last[d] = std::min(cells_[d] - 1, centre + 1);
   }
   // x fastest, the last axis slowest: the same order of the sum for every query of a cell.
-  for (Cell c = first;;) {
+  Cell c = first;
+  do {
     const std::size_t n = cell(c);
     for (std::uint32_t k = cell_start_[n]; k < cell_start_[n + 1]; ++k) {
       const double distance = (x - position_[k]).norm();
       if (distance < kernel.support_radius()) fn(k, distance);
     }
-    int d = 0;
-    while (d < Dim && c[d] == last[d]) c[d] = first[d], ++d;
-    if (d == Dim) return;
-    ++c[d];
-  }
+  } while (next_index(c, first, last));
 }
 
 template <int Dim>
@@ -96,18 +95,15 @@ void FluidSampler<Dim>::for_each_in_column(const Horizontal<Dim>& at, double hal
     first[d] = d == up ? 0 : index_along(d, centre[d] - half_width);
     last[d] = d == up ? cells_[d] - 1 : index_along(d, centre[d] + half_width);
   }
-  for (Cell c = first;;) {
+  Cell c = first;
+  do {
     const std::size_t n = cell(c);
     for (std::uint32_t k = cell_start_[n]; k < cell_start_[n + 1]; ++k) {
       bool inside = true;
       for (int d = 0; d < Dim; ++d) inside = inside && (d == up || std::abs(position_[k][d] - centre[d]) <= half_width);
       if (inside) fn(k);
     }
-    int d = 0;
-    while (d < Dim && c[d] == last[d]) c[d] = first[d], ++d;
-    if (d == Dim) return;
-    ++c[d];
-  }
+  } while (next_index(c, first, last));
 }
 
 template <int Dim>

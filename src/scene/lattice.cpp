@@ -9,6 +9,7 @@
 #include <unordered_set>
 
 #include "impulse/errors.hpp"
+#include "impulse/grid_index.hpp"
 #include "impulse/scene/geometry.hpp"
 
 namespace impulse::scene {
@@ -22,15 +23,15 @@ class PointHash {
   explicit PointHash(double cell) : cell_(cell) {}
   void insert(const Vec<Dim>& x) { cells_[key(cell_of(x))].push_back(x); }
   bool any_within(const Vec<Dim>& x, double distance) const {
-    const auto centre = cell_of(x);
-    for (int n = 0; n < (Dim == 2 ? 9 : 27); ++n) {
-      auto c = centre;
-      for (int d = 0, rest = n; d < Dim; ++d, rest /= 3) c[d] += rest % 3 - 1;
+    Cell first = cell_of(x), last = first;
+    for (int d = 0; d < Dim; ++d) --first[d], ++last[d];
+    Cell c = first;
+    do {
       auto it = cells_.find(key(c));
       if (it == cells_.end()) continue;
       for (const auto& y : it->second)
         if ((x - y).squaredNorm() < distance * distance) return true;
-    }
+    } while (next_index(c, first, last));
     return false;
   }
 
@@ -88,7 +89,8 @@ void add_tank_points(const Box<Dim>& tank, int layers, double dp, const std::arr
   constexpr int other = Dim == 3 ? 2 : -1;  // the horizontal axis besides x, in 3D
   for (int k = 0; k < layers; ++k) {
     const double below = tank.min[up] - (k + 0.5) * dp;
-    const int rows = other < 0 ? 1 : count(other, !periodic[other < 0 ? 0 : other]);
+    int rows = 1;  // of the floor along z
+    if constexpr (Dim == 3) rows = count(2, !periodic[2]);
     for (int m = 0; m < rows; ++m)
       for (int i = 0; i < count(0, !periodic[0]); ++i) {
         Vec<Dim> x;
@@ -126,7 +128,9 @@ void add_block_points(const Box<Dim>& block, int layers, double dp, std::vector<
     cells[d] = std::max(1, static_cast<int>(std::round((block.max[d] - block.min[d]) / dp)));
     spacing[d] = (block.max[d] - block.min[d]) / cells[d];
   }
-  for (std::array<int, Dim> i{};;) {
+  std::array<int, Dim> i{}, last{};
+  for (int d = 0; d < Dim; ++d) last[d] = cells[d] - 1;
+  do {
     bool near_face = false;
     for (int d = 0; d < Dim; ++d) near_face = near_face || i[d] < layers || i[d] >= cells[d] - layers;
     if (near_face) {
@@ -134,11 +138,7 @@ void add_block_points(const Box<Dim>& block, int layers, double dp, std::vector<
       for (int d = 0; d < Dim; ++d) x[d] = block.min[d] + (i[d] + 0.5) * spacing[d];
       out.push_back(x);
     }
-    int d = 0;
-    while (d < Dim && i[d] == cells[d] - 1) i[d] = 0, ++d;
-    if (d == Dim) return;
-    ++i[d];
-  }
+  } while (next_index(i, decltype(i){}, last));
 }
 
 // visit(region, p) for each point fluid_points keeps, in its order (x fastest, the last axis
@@ -186,7 +186,9 @@ void for_each_fluid_point(const Settings<Dim>& s, const std::vector<Vec<Dim>>& w
       while (last[d] >= first[d] && beyond(last[d])) --last[d];
       empty = empty || last[d] < first[d];
     }
-    for (auto index = first; !empty;) {
+    if (empty) continue;
+    auto index = first;
+    do {
       Vec<Dim> p;
       long long key = 0;
       for (int d = 0; d < Dim; ++d) {
@@ -202,11 +204,7 @@ void for_each_fluid_point(const Settings<Dim>& s, const std::vector<Vec<Dim>>& w
       if constexpr (Dim == 2)
         for (const auto& body : s.bodies) keep = keep && !bodies::contains(body.shape, p);
       if (keep && !visit(region, p)) return;
-      int d = 0;
-      while (d < Dim && index[d] == last[d]) index[d] = first[d], ++d;
-      if (d == Dim) break;
-      ++index[d];
-    }
+    } while (next_index(index, first, last));
   }
 }
 

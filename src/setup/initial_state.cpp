@@ -7,6 +7,7 @@
 
 #include "impulse/bodies/bullet_setup.hpp"
 #include "impulse/errors.hpp"
+#include "impulse/grid_index.hpp"
 #include "impulse/scene/lattice.hpp"
 
 namespace impulse::setup {
@@ -54,15 +55,12 @@ ParticleSet<Dim> create_particles(const Settings<Dim>& s, const fluid::TaitEquat
   // stand beside the water, not under it).
   auto hydrostatic_density = [&](const Vec<Dim>& x, int window) {
     double level = -std::numeric_limits<double>::infinity();
-    const Column centre = column(x);
-    const int side = 2 * window + 1;
-    int neighbours = 1;
-    for (int d = 0; d < Dim - 1; ++d) neighbours *= side;
-    for (int n = 0; n < neighbours; ++n) {
-      Column c = centre;
-      for (int d = 0, rest = n; d < Dim - 1; ++d, rest /= side) c[d] += rest % side - window;
+    Column first = column(x), last = first;
+    for (int d = 0; d < Dim - 1; ++d) first[d] -= window, last[d] += window;
+    Column c = first;
+    do {
       if (auto it = surface.find(c); it != surface.end()) level = std::max(level, it->second);
-    }
+    } while (next_index(c, first, last));
     const double p = std::isfinite(level) ? std::max(0.0, s.reference_density * g * (level - height(x))) : 0.0;
     return eos.density_at(eos.background_pressure + p);
   };
