@@ -34,11 +34,6 @@ std::string vector_form(const std::string& a, const std::string& b, const std::s
 }
 
 template <int Dim>
-std::string formula_variables() {
-  return Dim == 2 ? "x and y" : "x, y and z";
-}
-
-template <int Dim>
 void read_fluid_properties(JsonObject& root, Settings<Dim>& s) {
   // y is up by default, in 3D as in 2D.
   Vec<Dim> down = Vec<Dim>::Zero();
@@ -53,7 +48,7 @@ void read_fluid_properties(JsonObject& root, Settings<Dim>& s) {
     if (!components.is_array() || components.size() != Dim)
       throw InputError(s.file, o.path_of("acceleration"),
                        "expected " + vector_form<Dim>("ax", "ay", "az") + ", each a formula of " +
-                           formula_variables<Dim>() + ", found " + describe(components));
+                           scene::names_of(scene::coordinate_names<Dim>()) + ", found " + describe(components));
     for (int d = 0; d < Dim; ++d)
       s.body_force[d] =
           read_formula(components[static_cast<std::size_t>(d)], o.path_of("acceleration") + "/" + std::to_string(d),
@@ -89,7 +84,7 @@ void read_velocity(const json& value, const std::string& path, const std::string
   if (!value.is_array() || value.size() != Dim)
     throw InputError(file, path,
                      "expected " + vector_form<Dim>("u", "v", "w") + ", each a number or a formula of " +
-                         formula_variables<Dim>() + ", found " + describe(value));
+                         scene::names_of(scene::coordinate_names<Dim>()) + ", found " + describe(value));
   for (int d = 0; d < Dim; ++d) {
     const json& c = value[static_cast<std::size_t>(d)];
     const std::string at = path + "/" + std::to_string(d);
@@ -149,8 +144,8 @@ void read_fluid(JsonObject& root, Settings<Dim>& s) {
 }
 
 // Tanks (a floor at the lowest y and side walls, open at the top), boxes (solid blocks) and, in
-// 2D, polylines. Along a
-// periodic axis a tank has no side walls and spans the domain, so its floor closes on itself.
+// 2D, polylines. Along a periodic axis a tank has no side walls and spans the domain, so its
+// floor closes on itself.
 template <int Dim>
 void read_walls(JsonObject& root, Settings<Dim>& s) {
   if (!root.has("walls")) return;

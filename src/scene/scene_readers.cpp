@@ -2,16 +2,12 @@
 
 namespace impulse::scene {
 
-namespace {
-
 std::string names_of(const std::vector<std::string>& variables) {
   std::string names;
   for (std::size_t k = 0; k < variables.size(); ++k)
     names += (k == 0 ? "" : k + 1 == variables.size() ? " and " : ", ") + variables[k];
   return names;
 }
-
-}  // namespace
 
 template <int Dim>
 Box<Dim> read_box(JsonObject& parent, const std::string& key) {

@@ -30,6 +30,9 @@ SharedExpression read_formula(const json& value, const std::string& path, const 
 SharedExpression read_formula(JsonObject& o, const std::string& key, const std::map<std::string, double>& constants,
                               const std::vector<std::string>& variables = {"x", "y"});
 
+// "x and y", "x, y and z": names as a message lists them.
+std::string names_of(const std::vector<std::string>& variables);
+
 template <int Dim>
 std::vector<std::string> coordinate_names() {
   if constexpr (Dim == 2) return {"x", "y"};
