@@ -73,6 +73,7 @@ add_library(impulse
   src/run.cpp
   src/diagnostics/conservation.cpp
   src/bodies/shape.cpp
+  src/bodies/solid.cpp
   src/bodies/body.cpp
   src/bodies/bullet_world.cpp
   src/scene/load_bodies.cpp

@@ -29,9 +29,10 @@ class Writer {
   void value(const T& v) {
     out_.write(reinterpret_cast<const char*>(&v), sizeof v);
   }
-  void state(const bodies::BodyState& s) {
+  template <int Dim>
+  void state(const bodies::BodyState<Dim>& s) {
     value(s.centre);
-    value(s.angle);
+    value(s.orientation);
     value(s.velocity);
     value(s.angular_velocity);
   }
@@ -59,12 +60,13 @@ class Reader {
     check();
     return v;
   }
-  bodies::BodyState state() {
-    bodies::BodyState s;
-    s.centre = value<Vec<2>>();
-    s.angle = value<double>();
-    s.velocity = value<Vec<2>>();
-    s.angular_velocity = value<double>();
+  template <int Dim>
+  bodies::BodyState<Dim> state() {
+    bodies::BodyState<Dim> s;
+    s.centre = value<Vec<Dim>>();
+    s.orientation = value<bodies::Orientation<Dim>>();
+    s.velocity = value<Vec<Dim>>();
+    s.angular_velocity = value<bodies::Spin<Dim>>();
     return s;
   }
   // `may_be_empty`: an array the scene does not use (yet), e.g. Verlet's phi^{n-1} before its
@@ -178,15 +180,15 @@ void Simulation<Dim>::load_checkpoint(std::istream& in, const std::string& sourc
   s.rates_current = false;  // kick-drift-kick re-evaluates its rates at the restart's first step
   for (auto& body : s.bodies) {
     if (r.text() != body.name) r.fail("another body where \"" + body.name + "\" was expected");
-    body.state = r.state();
-    body.start = r.state();
+    body.state = r.state<Dim>();
+    body.start = r.state<Dim>();
     body.stopped = r.value<std::uint8_t>() != 0;
-    body.fluid_force = r.value<Vec<2>>();
-    body.fluid_torque = r.value<double>();
-    body.acceleration = r.value<Vec<2>>();
-    body.angular_acceleration = r.value<double>();
+    body.fluid_force = r.value<Vec<Dim>>();
+    body.fluid_torque = r.value<bodies::Spin<Dim>>();
+    body.acceleration = r.value<Vec<Dim>>();
+    body.angular_acceleration = r.value<bodies::Spin<Dim>>();
     if (body.coupled())
-      s.bullet->set_raw_state(body.bullet_index, r.array<double>(bodies::BulletWorld::raw_state_size));
+      s.bullet->set_raw_state(body.bullet_index, r.array<double>(bodies::BulletWorld<Dim>::raw_state_size));
   }
   passes::rebuild_neighbours(s);  // already in cell order: the same list as the run that saved it
 }

@@ -59,10 +59,9 @@ template <int Dim>
 std::size_t Simulation<Dim>::fluid_inside_bodies() const {
   const auto& p = state_.particles;
   std::size_t inside = 0;
-  if constexpr (Dim == 2)
-    for (std::size_t b = 0; b < state_.bodies.size(); ++b)
-      inside += bodies::fluid_inside(state_.bodies[b], settings_.bodies[b].shape, p.position, p.kind,
-                                     0.5 * settings_.particle_spacing);
+  for (std::size_t b = 0; b < state_.bodies.size(); ++b)
+    inside += bodies::fluid_inside<Dim>(state_.bodies[b], settings_.bodies[b].shape, p.position, p.kind,
+                                        0.5 * settings_.particle_spacing);
   return inside;
 }
 

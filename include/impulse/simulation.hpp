@@ -52,7 +52,7 @@ class Simulation {
   const PassTimers& timers() const { return timers_; }
   PassTimers& timers() { return timers_; }
   // Rigid bodies, in scene order: state, fluid load (of the last rate evaluation), particle ids.
-  const std::vector<bodies::Body>& bodies() const { return state_.bodies; }
+  const std::vector<bodies::Body<Dim>>& bodies() const { return state_.bodies; }
   bool has_bullet_world() const { return state_.bullet != nullptr; }
   // dt of the first step, before any force acts (integrators/time_step.hpp).
   double initial_time_step_estimate() const;

@@ -14,50 +14,70 @@ struct overloaded : Fs... {
   using Fs::operator()...;
 };
 
-// The values of a VelocityLaw's variables t, x, y, angle, bottom, top (scene/load_bodies.cpp).
-std::array<double, 6> law_arguments(const Body& body, const BodyState& s, double t) {
+// The values of a VelocityLaw's variables, t, x, y (, z), angle (2D), bottom, top
+// (scene/load_bodies.cpp).
+template <int Dim>
+std::vector<double> law_arguments(const Body<Dim>& body, const BodyState<Dim>& s, double t) {
   const auto [bottom, top] = body.vertical_extent(s);
-  return {t, s.centre.x(), s.centre.y(), s.angle, bottom, top};
+  std::vector<double> arguments{t};
+  for (int d = 0; d < Dim; ++d) arguments.push_back(s.centre[d]);
+  if constexpr (Dim == 2) arguments.push_back(s.orientation);
+  arguments.push_back(bottom);
+  arguments.push_back(top);
+  return arguments;
 }
 
 // The velocity a VelocityLaw gives in state s at time t.
-BodyState law_rates(const Body& body, const VelocityLaw& law, const BodyState& s, double t) {
+template <int Dim>
+BodyState<Dim> law_rates(const Body<Dim>& body, const VelocityLaw<Dim>& law, const BodyState<Dim>& s, double t) {
   const auto arguments = law_arguments(body, s, t);
-  BodyState rates = s;
-  for (int d = 0; d < 2; ++d) rates.velocity[d] = law.velocity[d] ? law.velocity[d]->evaluate(arguments) : 0.0;
-  rates.angular_velocity = law.angular_velocity ? law.angular_velocity->evaluate(arguments) : 0.0;
+  BodyState<Dim> rates = s;
+  for (int d = 0; d < Dim; ++d) rates.velocity[d] = law.velocity[d] ? law.velocity[d]->evaluate(arguments) : 0.0;
+  if constexpr (Dim == 2)
+    rates.angular_velocity = law.angular_velocity ? law.angular_velocity->evaluate(arguments) : 0.0;
   return rates;
 }
 
-BodyState at_rest(BodyState s) {
+template <int Dim>
+BodyState<Dim> at_rest(BodyState<Dim> s) {
   s.velocity.setZero();
-  s.angular_velocity = 0.0;
+  s.angular_velocity = zero_spin<Dim>();
   return s;
 }
 
-BodyState table_state(const Body& body, const TableMotion& table, double t) {
-  BodyState s = body.initial;
+BodyState<2> table_state(const Body<2>& body, const TableMotion& table, double t) {
+  BodyState<2> s = body.initial;
   const auto& times = table.time;
   if (t <= times.front() || t >= times.back()) {
     const std::size_t k = t <= times.front() ? 0 : times.size() - 1;
     s.centre += table.displacement[k];
-    s.angle += table.angle[k];
+    s.orientation += table.angle[k];
     return at_rest(s);
   }
   const std::size_t k = static_cast<std::size_t>(std::upper_bound(times.begin(), times.end(), t) - times.begin()) - 1;
   const double span = times[k + 1] - times[k];
   const double w = (t - times[k]) / span;
   s.centre += (1.0 - w) * table.displacement[k] + w * table.displacement[k + 1];
-  s.angle += (1.0 - w) * table.angle[k] + w * table.angle[k + 1];
+  s.orientation += (1.0 - w) * table.angle[k] + w * table.angle[k + 1];
   s.velocity = (table.displacement[k + 1] - table.displacement[k]) / span;
   s.angular_velocity = (table.angle[k + 1] - table.angle[k]) / span;
   return s;
 }
 
+BodyState<2> rotation_state(const Body<2>& body, const RotationAbout& law, double t) {
+  BodyState<2> s = body.initial;
+  s.orientation = body.initial.orientation + law.angular_velocity * t;
+  s.centre = law.pivot + rotation(law.angular_velocity * t) * (body.initial.centre - law.pivot);
+  s.angular_velocity = law.angular_velocity;
+  s.velocity = point_velocity(BodyState<2>{law.pivot, 0.0, Vec<2>::Zero(), law.angular_velocity}, s.centre);
+  return s;
+}
+
 }  // namespace
 
-std::pair<double, double> Body::vertical_extent(const BodyState& s) const {
-  if (circle_radius > 0.0) return {s.centre.y() - circle_radius, s.centre.y() + circle_radius};
+template <int Dim>
+std::pair<double, double> Body<Dim>::vertical_extent(const BodyState<Dim>& s) const {
+  if (round_radius > 0.0) return {s.centre.y() - round_radius, s.centre.y() + round_radius};
   double low = std::numeric_limits<double>::infinity(), high = -low;
   for (const auto& offset : outline_offsets) {
     const double y = point_position(s, offset).y();
@@ -67,20 +87,31 @@ std::pair<double, double> Body::vertical_extent(const BodyState& s) const {
   return {low, high};
 }
 
-Body make_body(const BodySpec& spec, double dp, std::int64_t first_id) {
-  Body body;
+template <int Dim>
+Body<Dim> make_body(const BodySpec<Dim>& spec, double dp, std::int64_t first_id) {
+  Body<Dim> body;
   body.name = spec.name;
   body.motion = spec.motion;
-  const Vec<2> c = centroid(spec.shape);
+  const Vec<Dim> c = centroid(spec.shape);
   for (const auto& x : body_points(spec.shape, spec.layers, dp)) body.particle_offsets.push_back(x - c);
-  for (const auto& x : outline(spec.shape, dp)) body.outline_offsets.push_back(x - c);
-  if (spec.shape.type == Shape::Type::circle) body.circle_radius = spec.shape.radius;
+  if constexpr (Dim == 2) {
+    for (const auto& x : outline(spec.shape, dp)) body.outline_offsets.push_back(x - c);
+    if (spec.shape.type == Shape<2>::Type::circle) body.round_radius = spec.shape.radius;
+  } else {
+    const SurfaceMesh mesh = surface(spec.shape, dp);
+    for (const auto& x : mesh.vertices) body.outline_offsets.push_back(x - c);
+    body.outline_triangles = mesh.triangles;
+    if (spec.shape.type == Shape<3>::Type::sphere) body.round_radius = spec.shape.radius;
+  }
   body.first_id = first_id;
   body.end_id = first_id + static_cast<std::int64_t>(body.particle_offsets.size());
   body.initial.centre = c;
-  if (const auto* coupled = std::get_if<Coupled>(&body.motion)) {
+  if (const auto* coupled = std::get_if<Coupled<Dim>>(&body.motion)) {
     body.initial.velocity = coupled->velocity.cwiseProduct(coupled->linear_factor());
-    body.initial.angular_velocity = coupled->angular_velocity * coupled->angular_factor();
+    if constexpr (Dim == 2)
+      body.initial.angular_velocity = coupled->angular_velocity * coupled->angular_factor();
+    else
+      body.initial.angular_velocity = coupled->angular_velocity.cwiseProduct(coupled->angular_factor());
   }
   // `initial` stays the pose the shape gives (tables and closed-form laws are relative to it);
   // a prescribed body starts where its law puts it at t = 0.
@@ -89,129 +120,160 @@ Body make_body(const BodySpec& spec, double dp, std::int64_t first_id) {
   return body;
 }
 
-BodyState prescribed_state(const Body& body, double t0, double dt) {
+template <int Dim>
+BodyState<Dim> prescribed_state(const Body<Dim>& body, double t0, double dt) {
   const double t = t0 + dt;
   if (body.stopped) return at_rest(body.start);
-  return std::visit(
-      overloaded{
-          [&](const Fixed&) { return at_rest(body.initial); },
-          [&](const VelocityLaw& law) {
-            // Midpoint rule: second order, like the fluid's predictor-corrector.
-            const BodyState k1 = law_rates(body, law, body.start, t0);
-            BodyState mid = body.start;
-            mid.centre += 0.5 * dt * k1.velocity;
-            mid.angle += 0.5 * dt * k1.angular_velocity;
-            const BodyState k2 = law_rates(body, law, mid, t0 + 0.5 * dt);
-            BodyState end = body.start;
-            end.centre += dt * k2.velocity;
-            end.angle += dt * k2.angular_velocity;
-            const BodyState rates = law_rates(body, law, end, t);
-            end.velocity = rates.velocity;
-            end.angular_velocity = rates.angular_velocity;
-            return end;
-          },
-          [&](const SinusoidalTranslation& law) {
-            const double omega = 2.0 * pi / law.period;
-            BodyState s = body.initial;
-            s.centre += law.amplitude * (std::sin(omega * t + law.phase) - std::sin(law.phase));
-            s.velocity = law.amplitude * omega * std::cos(omega * t + law.phase);
-            s.angular_velocity = 0.0;
-            return s;
-          },
-          [&](const RotationAbout& law) {
-            BodyState s = body.initial;
-            s.angle = body.initial.angle + law.angular_velocity * t;
-            s.centre = law.pivot + rotation(law.angular_velocity * t) * (body.initial.centre - law.pivot);
-            s.angular_velocity = law.angular_velocity;
-            s.velocity = point_velocity(BodyState{law.pivot, 0.0, Vec<2>::Zero(), law.angular_velocity}, s.centre);
-            return s;
-          },
-          [&](const TableMotion& table) { return table_state(body, table, t); },
-          [&](const Coupled&) { return body.start; },
-      },
-      body.motion);
+  return std::visit(overloaded{
+                        [&](const Fixed&) { return at_rest(body.initial); },
+                        [&](const VelocityLaw<Dim>& law) {
+                          // Midpoint rule: second order, like the fluid's predictor-corrector.
+                          const BodyState<Dim> k1 = law_rates(body, law, body.start, t0);
+                          BodyState<Dim> mid = body.start;
+                          mid.centre += 0.5 * dt * k1.velocity;
+                          mid.orientation = turned(mid.orientation, k1.angular_velocity, 0.5 * dt);
+                          const BodyState<Dim> k2 = law_rates(body, law, mid, t0 + 0.5 * dt);
+                          BodyState<Dim> end = body.start;
+                          end.centre += dt * k2.velocity;
+                          end.orientation = turned(end.orientation, k2.angular_velocity, dt);
+                          const BodyState<Dim> rates = law_rates(body, law, end, t);
+                          end.velocity = rates.velocity;
+                          end.angular_velocity = rates.angular_velocity;
+                          return end;
+                        },
+                        [&](const SinusoidalTranslation<Dim>& law) {
+                          const double omega = 2.0 * pi / law.period;
+                          BodyState<Dim> s = body.initial;
+                          s.centre += law.amplitude * (std::sin(omega * t + law.phase) - std::sin(law.phase));
+                          s.velocity = law.amplitude * omega * std::cos(omega * t + law.phase);
+                          s.angular_velocity = zero_spin<Dim>();
+                          return s;
+                        },
+                        [&](const RotationAbout& law) {
+                          if constexpr (Dim == 2) return rotation_state(body, law, t);
+                          return body.start;  // 2D only: a 3D motion holds no such law
+                        },
+                        [&](const TableMotion& table) {
+                          if constexpr (Dim == 2) return table_state(body, table, t);
+                          return body.start;
+                        },
+                        [&](const Coupled<Dim>&) { return body.start; },
+                    },
+                    body.motion);
 }
 
-BodyState predicted_coupled_state(const Body& body, const Vec<2>& gravity, double dt) {
-  const auto& c = std::get<Coupled>(body.motion);
-  BodyState s = body.start;
+template <int Dim>
+BodyState<Dim> predicted_coupled_state(const Body<Dim>& body, const Vec<Dim>& gravity, double dt) {
+  const auto& c = std::get<Coupled<Dim>>(body.motion);
+  BodyState<Dim> s = body.start;
   // Positions with the velocity at the start of the step, as the fluid's predictor does.
   s.centre += dt * body.start.velocity;
-  s.angle += dt * body.start.angular_velocity;
+  s.orientation = turned(s.orientation, body.start.angular_velocity, dt);
   s.velocity += dt * (body.fluid_force / c.mass + gravity).cwiseProduct(c.linear_factor());
-  s.angular_velocity += dt * c.angular_factor() * body.fluid_torque / c.inertia;
+  if constexpr (Dim == 2)
+    s.angular_velocity += dt * c.angular_factor() * body.fluid_torque / c.inertia;
+  else
+    s.angular_velocity +=
+        dt * angular_response(body.start.orientation, c.inertia, body.fluid_torque).cwiseProduct(c.angular_factor());
   return s;
 }
 
-void apply_stop_condition(Body& body, double t) {
+template <int Dim>
+void apply_stop_condition(Body<Dim>& body, double t) {
   if (body.stopped) return;
-  if (const auto* table = std::get_if<TableMotion>(&body.motion)) {
-    body.stopped = t >= table->time.back();
-  } else if (const auto* law = std::get_if<VelocityLaw>(&body.motion); law && law->stop_when) {
+  if constexpr (Dim == 2)
+    if (const auto* table = std::get_if<TableMotion>(&body.motion)) body.stopped = t >= table->time.back();
+  if (const auto* law = std::get_if<VelocityLaw<Dim>>(&body.motion); law && law->stop_when)
     body.stopped = law->stop_when->evaluate(law_arguments(body, body.state, t)) != 0.0;
-  }
   if (body.stopped) body.state = at_rest(body.state);
 }
 
-int body_of(std::span<const Body> bodies, std::int64_t id) {
+template <int Dim>
+int body_of(std::span<const Body<Dim>> bodies, std::int64_t id) {
   for (std::size_t b = 0; b < bodies.size(); ++b)
     if (id >= bodies[b].first_id && id < bodies[b].end_id) return static_cast<int>(b);
   return -1;
 }
 
-void place_body_particles(std::span<const Body> bodies, std::span<const std::int64_t> id, std::span<const Kind> kind,
-                          std::span<Vec<2>> position, std::span<Vec<2>> velocity) {
+template <int Dim>
+void place_body_particles(std::span<const Body<Dim>> bodies, std::span<const std::int64_t> id,
+                          std::span<const Kind> kind, std::span<Vec<Dim>> position, std::span<Vec<Dim>> velocity) {
   const auto n = static_cast<std::int64_t>(id.size());
 #pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < n; ++i) {
     if (kind[i] != Kind::body) continue;
-    const Body& body = bodies[body_of(bodies, id[i])];
+    const Body<Dim>& body = bodies[body_of(bodies, id[i])];
     position[i] = point_position(body.state, body.particle_offsets[id[i] - body.first_id]);
     velocity[i] = point_velocity(body.state, position[i]);
   }
 }
 
-void body_particle_accelerations(std::span<const Body> bodies, std::span<const std::int64_t> id,
-                                 std::span<const Kind> kind, std::span<const Vec<2>> position,
-                                 std::span<Vec<2>> acceleration) {
+template <int Dim>
+void body_particle_accelerations(std::span<const Body<Dim>> bodies, std::span<const std::int64_t> id,
+                                 std::span<const Kind> kind, std::span<const Vec<Dim>> position,
+                                 std::span<Vec<Dim>> acceleration) {
   const auto n = static_cast<std::int64_t>(id.size());
 #pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < n; ++i) {
     acceleration[i].setZero();
     if (kind[i] != Kind::body) continue;
-    const Body& body = bodies[body_of(bodies, id[i])];
-    const Vec<2> r = position[i] - body.state.centre;
-    const double omega = body.state.angular_velocity;
-    acceleration[i] = body.acceleration + body.angular_acceleration * Vec<2>(-r.y(), r.x()) - omega * omega * r;
+    const Body<Dim>& body = bodies[body_of(bodies, id[i])];
+    const Vec<Dim> r = position[i] - body.state.centre;
+    const auto& omega = body.state.angular_velocity;
+    if constexpr (Dim == 2)  // omega x (omega x r) = -omega^2 r in the plane
+      acceleration[i] = body.acceleration + spin_cross(body.angular_acceleration, r) - omega * omega * r;
+    else
+      acceleration[i] =
+          body.acceleration + spin_cross(body.angular_acceleration, r) + spin_cross(omega, spin_cross(omega, r));
   }
 }
 
-std::size_t fluid_inside(const Body& body, const Shape& shape, std::span<const Vec<2>> position,
+template <int Dim>
+std::size_t fluid_inside(const Body<Dim>& body, const Shape<Dim>& shape, std::span<const Vec<Dim>> position,
                          std::span<const Kind> kind, double depth) {
   std::size_t inside = 0;
-  const Mat<2> to_body_frame = rotation(-body.state.angle);
+  const Mat<Dim> to_body_frame = rotation(body.state.orientation).transpose();
   for (std::size_t i = 0; i < position.size(); ++i) {
     if (kind[i] != Kind::fluid) continue;
-    const Vec<2> local = to_body_frame * (position[i] - body.state.centre) + body.initial.centre;
+    const Vec<Dim> local = to_body_frame * (position[i] - body.state.centre) + body.initial.centre;
     inside += depth <= 0.0 ? contains(shape, local) : depth_inside(shape, local) > depth;
   }
   return inside;
 }
 
-void sum_fluid_loads(std::span<const std::int64_t> id, std::span<const Kind> kind, std::span<const Vec<2>> position,
-                     std::span<const double> mass, std::span<const Vec<2>> acceleration, std::span<Body> bodies) {
+template <int Dim>
+void sum_fluid_loads(std::span<const std::int64_t> id, std::span<const Kind> kind, std::span<const Vec<Dim>> position,
+                     std::span<const double> mass, std::span<const Vec<Dim>> acceleration,
+                     std::span<Body<Dim>> bodies) {
   for (auto& body : bodies) {
     body.fluid_force.setZero();
-    body.fluid_torque = 0.0;
+    body.fluid_torque = zero_spin<Dim>();
   }
   for (std::size_t i = 0; i < id.size(); ++i) {
     if (kind[i] != Kind::body) continue;
-    Body& body = bodies[body_of(bodies, id[i])];
-    const Vec<2> f = mass[i] * acceleration[i];
-    const Vec<2> r = position[i] - body.state.centre;
+    Body<Dim>& body = bodies[body_of(std::span<const Body<Dim>>(bodies), id[i])];
+    const Vec<Dim> f = mass[i] * acceleration[i];
     body.fluid_force += f;
-    body.fluid_torque += r.x() * f.y() - r.y() * f.x();
+    body.fluid_torque += moment(Vec<Dim>(position[i] - body.state.centre), f);
   }
 }
+
+#define IMPULSE_BODY_FUNCTIONS(Dim)                                                                                    \
+  template struct Body<Dim>;                                                                                           \
+  template Body<Dim> make_body(const BodySpec<Dim>&, double, std::int64_t);                                            \
+  template BodyState<Dim> prescribed_state(const Body<Dim>&, double, double);                                          \
+  template BodyState<Dim> predicted_coupled_state(const Body<Dim>&, const Vec<Dim>&, double);                          \
+  template void apply_stop_condition(Body<Dim>&, double);                                                              \
+  template int body_of(std::span<const Body<Dim>>, std::int64_t);                                                      \
+  template void place_body_particles(std::span<const Body<Dim>>, std::span<const std::int64_t>, std::span<const Kind>, \
+                                     std::span<Vec<Dim>>, std::span<Vec<Dim>>);                                        \
+  template void body_particle_accelerations(std::span<const Body<Dim>>, std::span<const std::int64_t>,                 \
+                                            std::span<const Kind>, std::span<const Vec<Dim>>, std::span<Vec<Dim>>);    \
+  template std::size_t fluid_inside(const Body<Dim>&, const Shape<Dim>&, std::span<const Vec<Dim>>,                    \
+                                    std::span<const Kind>, double);                                                    \
+  template void sum_fluid_loads(std::span<const std::int64_t>, std::span<const Kind>, std::span<const Vec<Dim>>,       \
+                                std::span<const double>, std::span<const Vec<Dim>>, std::span<Body<Dim>>);
+IMPULSE_BODY_FUNCTIONS(2)
+IMPULSE_BODY_FUNCTIONS(3)
 
 }  // namespace impulse::bodies

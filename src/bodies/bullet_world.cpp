@@ -10,19 +10,103 @@ namespace impulse::bodies {
 
 namespace {
 
-btTransform pose(const BodyState& s) {
+constexpr double half_depth = 0.5;  // 2D bodies and walls are 1 m deep
+
+template <int Dim>
+btVector3 bt(const Vec<Dim>& v) {
+  if constexpr (Dim == 2)
+    return btVector3(v.x(), v.y(), 0.0);
+  else
+    return btVector3(v.x(), v.y(), v.z());
+}
+
+// A spin as Bullet's angular vector: about z in 2D.
+inline btVector3 bt_spin(double omega) { return btVector3(0.0, 0.0, omega); }
+inline btVector3 bt_spin(const Vec<3>& omega) { return bt<3>(omega); }
+
+template <int Dim>
+Vec<Dim> from_bt(const btVector3& v) {
+  Vec<Dim> out;
+  for (int d = 0; d < Dim; ++d) out[d] = v[d];
+  return out;
+}
+
+inline btQuaternion bt_rotation(double angle) { return btQuaternion(btVector3(0.0, 0.0, 1.0), angle); }
+inline btQuaternion bt_rotation(const Eigen::Quaterniond& q) { return btQuaternion(q.x(), q.y(), q.z(), q.w()); }
+
+template <int Dim>
+btTransform pose(const BodyState<Dim>& s) {
   btTransform t;
   t.setIdentity();
-  t.setOrigin(btVector3(s.centre.x(), s.centre.y(), 0.0));
-  t.setRotation(btQuaternion(btVector3(0.0, 0.0, 1.0), s.angle));
+  t.setOrigin(bt<Dim>(s.centre));
+  t.setRotation(bt_rotation(s.orientation));
   return t;
 }
 
-constexpr double half_depth = 0.5;  // bodies and walls are 1 m deep
+// Half sizes of a box as Bullet's: 2D prisms are half_depth deep.
+template <int Dim>
+btVector3 half_extents(const Vec<Dim>& half) {
+  btVector3 out = bt<Dim>(half);
+  if constexpr (Dim == 2) out.setZ(half_depth);
+  return out;
+}
+
+// The collision shape of a body, centred on its centroid, `offset` out from its surface.
+std::unique_ptr<btCollisionShape> collision_shape(const Shape<2>& shape, double margin, double offset) {
+  const Vec<2> c = centroid(shape);
+  switch (shape.type) {
+    case Shape<2>::Type::box: {
+      const Vec<2> half = (0.5 * (shape.max - shape.min)).array() + offset;
+      auto box = std::make_unique<btBoxShape>(half_extents<2>(half));
+      box->setMargin(std::min(margin, 0.5 * half.minCoeff()));
+      return box;
+    }
+    case Shape<2>::Type::circle: {
+      const double radius = shape.radius + offset;
+      auto cylinder = std::make_unique<btCylinderShapeZ>(btVector3(radius, radius, half_depth));
+      cylinder->setMargin(std::min(margin, 0.5 * radius));
+      return cylinder;
+    }
+    case Shape<2>::Type::polygon: {
+      auto hull = std::make_unique<btConvexHullShape>();
+      for (const auto& v : shape.vertices)
+        for (double z : {-half_depth, half_depth}) hull->addPoint(btVector3(v.x() - c.x(), v.y() - c.y(), z), false);
+      hull->recalcLocalAabb();
+      hull->setMargin(std::max(margin, offset));
+      return hull;
+    }
+  }
+  return nullptr;
+}
+
+std::unique_ptr<btCollisionShape> collision_shape(const Shape<3>& shape, double margin, double offset) {
+  switch (shape.type) {
+    case Shape<3>::Type::box: {
+      const Vec<3> half = (0.5 * (shape.max - shape.min)).array() + offset;
+      auto box = std::make_unique<btBoxShape>(half_extents<3>(half));
+      box->setMargin(std::min(margin, 0.5 * half.minCoeff()));
+      return box;
+    }
+    case Shape<3>::Type::sphere:  // Bullet's sphere is all margin: its radius
+      return std::make_unique<btSphereShape>(shape.radius + offset);
+    case Shape<3>::Type::cylinder: {
+      const double radius = shape.radius + offset, half_length = 0.5 * shape.length + offset;
+      auto cylinder = std::make_unique<btCylinderShapeZ>(btVector3(radius, radius, half_length));
+      cylinder->setMargin(std::min(margin, 0.5 * std::min(radius, half_length)));
+      return cylinder;
+    }
+  }
+  return nullptr;
+}
+
+// Bullet's local inertia: the principal moments (2D: I_zz on every axis; only z turns).
+inline btVector3 bt_inertia(double inertia) { return btVector3(inertia, inertia, inertia); }
+inline btVector3 bt_inertia(const Vec<3>& moments) { return bt<3>(moments); }
 
 }  // namespace
 
-struct BulletWorld::Impl {
+template <int Dim>
+struct BulletWorld<Dim>::Impl {
   btDefaultCollisionConfiguration configuration;
   btCollisionDispatcher dispatcher{&configuration};
   btDbvtBroadphase broadphase;
@@ -32,7 +116,7 @@ struct BulletWorld::Impl {
   std::vector<std::unique_ptr<btMotionState>> motion_states;
   std::vector<std::unique_ptr<btRigidBody>> fixed;
   std::vector<std::unique_ptr<btRigidBody>> bodies;
-  std::vector<double> angle;  // unwrapped (Bullet's rotation only knows it modulo 2 pi)
+  std::vector<double> angle;  // 2D, unwrapped (Bullet's rotation only knows it modulo 2 pi)
   double margin = 0.0;
   double offset = 0.0;
 
@@ -57,21 +141,26 @@ struct BulletWorld::Impl {
   }
 };
 
-BulletWorld::BulletWorld(const Vec<2>& gravity, double margin, double contact_offset)
+template <int Dim>
+BulletWorld<Dim>::BulletWorld(const Vec<Dim>& gravity, double margin, double contact_offset)
     : impl_(std::make_unique<Impl>()) {
-  impl_->world.setGravity(btVector3(gravity.x(), gravity.y(), 0.0));
+  impl_->world.setGravity(bt<Dim>(gravity));
   impl_->margin = margin;
   impl_->offset = contact_offset;
 }
 
-BulletWorld::~BulletWorld() = default;
+template <int Dim>
+BulletWorld<Dim>::~BulletWorld() = default;
 
-void BulletWorld::add_static_box(const Vec<2>& centre, double angle, const Vec<2>& half_size_geometric) {
-  const Vec<2> half_size = half_size_geometric.array() + impl_->offset;
-  auto shape = std::make_unique<btBoxShape>(btVector3(half_size.x(), half_size.y(), half_depth));
+template <int Dim>
+void BulletWorld<Dim>::add_static_box(const Vec<Dim>& centre, double angle, const Vec<Dim>& half_size_geometric) {
+  const Vec<Dim> half_size = half_size_geometric.array() + impl_->offset;
+  auto shape = std::make_unique<btBoxShape>(half_extents<Dim>(half_size));
   shape->setMargin(std::min(impl_->margin, 0.5 * half_size.minCoeff()));
   btRigidBody::btRigidBodyConstructionInfo info(0.0, nullptr, shape.get());
-  info.m_startWorldTransform = pose(BodyState{centre, angle, Vec<2>::Zero(), 0.0});
+  info.m_startWorldTransform.setIdentity();
+  info.m_startWorldTransform.setOrigin(bt<Dim>(centre));
+  info.m_startWorldTransform.setRotation(bt_rotation(angle));
   info.m_friction = 1.0;
   info.m_restitution = 0.0;
   auto body = std::make_unique<btRigidBody>(info);
@@ -80,61 +169,41 @@ void BulletWorld::add_static_box(const Vec<2>& centre, double angle, const Vec<2
   impl_->fixed.push_back(std::move(body));
 }
 
-int BulletWorld::add_body(const Shape& shape, const BodyState& state, const Coupled& properties) {
-  std::unique_ptr<btCollisionShape> collision;
-  const Vec<2> c = centroid(shape);
-  switch (shape.type) {
-    case Shape::Type::box: {
-      const Vec<2> half = (0.5 * (shape.max - shape.min)).array() + impl_->offset;
-      collision = std::make_unique<btBoxShape>(btVector3(half.x(), half.y(), half_depth));
-      collision->setMargin(std::min(impl_->margin, 0.5 * half.minCoeff()));
-      break;
-    }
-    case Shape::Type::circle: {
-      const double radius = shape.radius + impl_->offset;
-      collision = std::make_unique<btCylinderShapeZ>(btVector3(radius, radius, half_depth));
-      collision->setMargin(std::min(impl_->margin, 0.5 * radius));
-      break;
-    }
-    case Shape::Type::polygon: {
-      auto hull = std::make_unique<btConvexHullShape>();
-      for (const auto& v : shape.vertices)
-        for (double z : {-half_depth, half_depth}) hull->addPoint(btVector3(v.x() - c.x(), v.y() - c.y(), z), false);
-      hull->recalcLocalAabb();
-      hull->setMargin(std::max(impl_->margin, impl_->offset));
-      collision = std::move(hull);
-      break;
-    }
-  }
-  const double I = properties.inertia;
+template <int Dim>
+int BulletWorld<Dim>::add_body(const Shape<Dim>& shape, const BodyState<Dim>& state, const Coupled<Dim>& properties) {
+  std::unique_ptr<btCollisionShape> collision = collision_shape(shape, impl_->margin, impl_->offset);
   auto motion_state = std::make_unique<btDefaultMotionState>(pose(state));
   btRigidBody::btRigidBodyConstructionInfo info(properties.mass, motion_state.get(), collision.get(),
-                                                btVector3(I, I, I));
+                                                bt_inertia(properties.inertia));
   info.m_friction = properties.friction;
   info.m_restitution = 0.0;
   info.m_linearDamping = info.m_angularDamping = 0.0;
   auto body = std::make_unique<btRigidBody>(info);
-  const Vec<2> linear = properties.linear_factor();
-  body->setLinearFactor(btVector3(linear.x(), linear.y(), 0.0));
-  body->setAngularFactor(btVector3(0.0, 0.0, properties.angular_factor()));
+  body->setLinearFactor(bt<Dim>(properties.linear_factor()));
+  body->setAngularFactor(bt_spin(properties.angular_factor()));
   body->setActivationState(DISABLE_DEACTIVATION);  // a resting body must still feel the fluid
-  body->setLinearVelocity(btVector3(state.velocity.x(), state.velocity.y(), 0.0));
-  body->setAngularVelocity(btVector3(0.0, 0.0, state.angular_velocity));
+  body->setLinearVelocity(bt<Dim>(state.velocity));
+  body->setAngularVelocity(bt_spin(state.angular_velocity));
   impl_->world.addRigidBody(body.get());
   impl_->shapes.push_back(std::move(collision));
   impl_->motion_states.push_back(std::move(motion_state));
   impl_->bodies.push_back(std::move(body));
-  impl_->angle.push_back(state.angle);
+  if constexpr (Dim == 2)
+    impl_->angle.push_back(state.orientation);
+  else
+    impl_->angle.push_back(0.0);
   return static_cast<int>(impl_->bodies.size()) - 1;
 }
 
-void BulletWorld::apply_load(int body, const Vec<2>& force, double torque) {
+template <int Dim>
+void BulletWorld<Dim>::apply_load(int body, const Vec<Dim>& force, const Spin<Dim>& torque) {
   btRigidBody& b = *impl_->bodies[static_cast<std::size_t>(body)];
-  b.applyCentralForce(btVector3(force.x(), force.y(), 0.0));
-  b.applyTorque(btVector3(0.0, 0.0, torque));
+  b.applyCentralForce(bt<Dim>(force));
+  b.applyTorque(bt_spin(torque));
 }
 
-double BulletWorld::deepest_overlap(int body) {
+template <int Dim>
+double BulletWorld<Dim>::deepest_overlap(int body) {
   impl_->world.performDiscreteCollisionDetection();
   const btRigidBody* target = impl_->bodies[static_cast<std::size_t>(body)].get();
   const btVector3 free_directions = target->getLinearFactor();
@@ -154,24 +223,36 @@ double BulletWorld::deepest_overlap(int body) {
   return deepest;
 }
 
-void BulletWorld::step(double dt) {
+template <int Dim>
+void BulletWorld<Dim>::step(double dt) {
   impl_->world.stepSimulation(dt, 0);  // no sub-steps: exactly one step of dt; loads are cleared after it
-  for (std::size_t i = 0; i < impl_->bodies.size(); ++i) {
-    const btMatrix3x3& R = impl_->bodies[i]->getWorldTransform().getBasis();
-    const double wrapped = std::atan2(R[1][0], R[0][0]);
-    impl_->angle[i] += std::remainder(wrapped - impl_->angle[i], 2.0 * pi);
-  }
+  if constexpr (Dim == 2)
+    for (std::size_t i = 0; i < impl_->bodies.size(); ++i) {
+      const btMatrix3x3& R = impl_->bodies[i]->getWorldTransform().getBasis();
+      const double wrapped = std::atan2(R[1][0], R[0][0]);
+      impl_->angle[i] += std::remainder(wrapped - impl_->angle[i], 2.0 * pi);
+    }
 }
 
-BodyState BulletWorld::state(int body) const {
+template <int Dim>
+BodyState<Dim> BulletWorld<Dim>::state(int body) const {
   const btRigidBody& b = *impl_->bodies[static_cast<std::size_t>(body)];
-  const btVector3& x = b.getWorldTransform().getOrigin();
-  const btVector3& v = b.getLinearVelocity();
-  return BodyState{Vec<2>(x.x(), x.y()), impl_->angle[static_cast<std::size_t>(body)], Vec<2>(v.x(), v.y()),
-                   b.getAngularVelocity().z()};
+  BodyState<Dim> s;
+  s.centre = from_bt<Dim>(b.getWorldTransform().getOrigin());
+  s.velocity = from_bt<Dim>(b.getLinearVelocity());
+  if constexpr (Dim == 2) {
+    s.orientation = impl_->angle[static_cast<std::size_t>(body)];
+    s.angular_velocity = b.getAngularVelocity().z();
+  } else {
+    const btQuaternion q = b.getWorldTransform().getRotation();
+    s.orientation = Eigen::Quaterniond(q.w(), q.x(), q.y(), q.z());
+    s.angular_velocity = from_bt<3>(b.getAngularVelocity());
+  }
+  return s;
 }
 
-std::vector<double> BulletWorld::raw_state(int body) const {
+template <int Dim>
+std::vector<double> BulletWorld<Dim>::raw_state(int body) const {
   const btRigidBody& b = *impl_->bodies[static_cast<std::size_t>(body)];
   const btTransform& t = b.getWorldTransform();
   std::vector<double> raw;
@@ -184,28 +265,51 @@ std::vector<double> BulletWorld::raw_state(int body) const {
   return raw;
 }
 
-void BulletWorld::set_raw_state(int body, std::span<const double> raw) {
+template <int Dim>
+void BulletWorld<Dim>::set_raw_state(int body, std::span<const double> raw) {
   const btMatrix3x3 basis(raw[3], raw[4], raw[5], raw[6], raw[7], raw[8], raw[9], raw[10], raw[11]);
   impl_->place(body, btTransform(basis, btVector3(raw[0], raw[1], raw[2])), btVector3(raw[12], raw[13], raw[14]),
                btVector3(raw[15], raw[16], raw[17]), raw[18]);
 }
 
-void BulletWorld::set_state(int body, const BodyState& s) {
-  impl_->place(body, pose(s), btVector3(s.velocity.x(), s.velocity.y(), 0.0), btVector3(0.0, 0.0, s.angular_velocity),
-               s.angle);
+template <int Dim>
+void BulletWorld<Dim>::set_state(int body, const BodyState<Dim>& s) {
+  double unwrapped = 0.0;
+  if constexpr (Dim == 2) unwrapped = s.orientation;
+  impl_->place(body, pose(s), bt<Dim>(s.velocity), bt_spin(s.angular_velocity), unwrapped);
 }
 
-std::vector<WallSlab> tank_slabs(const Vec<2>& lo, const Vec<2>& hi, double T) {
+template class BulletWorld<2>;
+template class BulletWorld<3>;
+
+template <int Dim>
+std::vector<WallSlab<Dim>> tank_slabs(const Vec<Dim>& lo, const Vec<Dim>& hi, double T) {
+  // The floor reaches under the side walls; each side wall from the floor's bottom to the top.
+  Vec<Dim> centre = 0.5 * (lo + hi), half = 0.5 * (hi - lo);
+  half.array() += T;
+  centre.y() = lo.y() - 0.5 * T;
+  half.y() = 0.5 * T;
+  std::vector<WallSlab<Dim>> slabs{{centre, 0.0, half}};
   const double height = hi.y() - lo.y() + T;
-  return {
-      {Vec<2>(0.5 * (lo.x() + hi.x()), lo.y() - 0.5 * T), 0.0, Vec<2>(0.5 * (hi.x() - lo.x()) + T, 0.5 * T)},
-      {Vec<2>(lo.x() - 0.5 * T, lo.y() - T + 0.5 * height), 0.0, Vec<2>(0.5 * T, 0.5 * height)},
-      {Vec<2>(hi.x() + 0.5 * T, lo.y() - T + 0.5 * height), 0.0, Vec<2>(0.5 * T, 0.5 * height)},
-  };
+  for (int d = 0; d < Dim; ++d) {
+    if (d == 1) continue;
+    for (const double side : {-1.0, 1.0}) {
+      Vec<Dim> c = 0.5 * (lo + hi), h = 0.5 * (hi - lo);
+      c.y() = lo.y() - T + 0.5 * height;
+      h.y() = 0.5 * height;
+      c[d] = side < 0.0 ? lo[d] - 0.5 * T : hi[d] + 0.5 * T;
+      h[d] = 0.5 * T;
+      slabs.push_back({c, 0.0, h});
+    }
+  }
+  return slabs;
 }
 
-std::vector<WallSlab> polyline_slabs(const std::vector<Vec<2>>& polyline, bool solid_on_right, double T) {
-  std::vector<WallSlab> slabs;
+template std::vector<WallSlab<2>> tank_slabs(const Vec<2>&, const Vec<2>&, double);
+template std::vector<WallSlab<3>> tank_slabs(const Vec<3>&, const Vec<3>&, double);
+
+std::vector<WallSlab<2>> polyline_slabs(const std::vector<Vec<2>>& polyline, bool solid_on_right, double T) {
+  std::vector<WallSlab<2>> slabs;
   for (std::size_t k = 0; k + 1 < polyline.size(); ++k) {
     const Vec<2> a = polyline[k], b = polyline[k + 1];
     const double length = (b - a).norm();

@@ -14,7 +14,7 @@ namespace {
 
 double cross(const Point& a, const Point& b) { return a.x() * b.y() - a.y() * b.x(); }
 
-std::vector<Point> box_vertices(const Shape& s) {
+std::vector<Point> box_vertices(const Shape<2>& s) {
   return {s.min, Point(s.max.x(), s.min.y()), s.max, Point(s.min.x(), s.max.y())};
 }
 
@@ -52,25 +52,25 @@ double distance_to_outline(const Point& x, const std::vector<Point>& v) {
 
 }  // namespace
 
-double area(const Shape& s) {
+double volume(const Shape<2>& s) {
   switch (s.type) {
-    case Shape::Type::box:
+    case Shape<2>::Type::box:
       return (s.max - s.min).prod();
-    case Shape::Type::circle:
+    case Shape<2>::Type::circle:
       return pi * s.radius * s.radius;
-    case Shape::Type::polygon:
+    case Shape<2>::Type::polygon:
       return moments(s.vertices).area;
   }
   return 0.0;
 }
 
-Point centroid(const Shape& s) {
+Point centroid(const Shape<2>& s) {
   switch (s.type) {
-    case Shape::Type::box:
+    case Shape<2>::Type::box:
       return 0.5 * (s.min + s.max);
-    case Shape::Type::circle:
+    case Shape<2>::Type::circle:
       return s.center;
-    case Shape::Type::polygon: {
+    case Shape<2>::Type::polygon: {
       const auto m = moments(s.vertices);
       return m.first / m.area;
     }
@@ -78,13 +78,13 @@ Point centroid(const Shape& s) {
   return Point::Zero();
 }
 
-double polar_moment_per_mass(const Shape& s) {
+double inertia_per_mass(const Shape<2>& s) {
   switch (s.type) {
-    case Shape::Type::box:
+    case Shape<2>::Type::box:
       return (s.max - s.min).squaredNorm() / 12.0;
-    case Shape::Type::circle:
+    case Shape<2>::Type::circle:
       return 0.5 * s.radius * s.radius;
-    case Shape::Type::polygon: {
+    case Shape<2>::Type::polygon: {
       const auto m = moments(s.vertices);
       const Point c = m.first / m.area;
       return m.polar / m.area - c.squaredNorm();  // parallel-axis theorem
@@ -93,13 +93,13 @@ double polar_moment_per_mass(const Shape& s) {
   return 0.0;
 }
 
-bool contains(const Shape& s, const Point& x) {
+bool contains(const Shape<2>& s, const Point& x) {
   switch (s.type) {
-    case Shape::Type::box:
+    case Shape<2>::Type::box:
       return (x.array() >= s.min.array()).all() && (x.array() <= s.max.array()).all();
-    case Shape::Type::circle:
+    case Shape<2>::Type::circle:
       return (x - s.center).norm() <= s.radius;
-    case Shape::Type::polygon:
+    case Shape<2>::Type::polygon:
       return scene::point_in_polygon(x, s.vertices);
   }
   return false;
@@ -120,46 +120,46 @@ double distance_to_polygon(std::span<const Point> v, const Point& x) {
 
 }  // namespace
 
-double depth_inside(const Shape& s, const Point& x) {
+double depth_inside(const Shape<2>& s, const Point& x) {
   if (!contains(s, x)) return 0.0;
   switch (s.type) {
-    case Shape::Type::box:
+    case Shape<2>::Type::box:
       return std::min({x.x() - s.min.x(), s.max.x() - x.x(), x.y() - s.min.y(), s.max.y() - x.y()});
-    case Shape::Type::circle:
+    case Shape<2>::Type::circle:
       return s.radius - (x - s.center).norm();
-    case Shape::Type::polygon:
+    case Shape<2>::Type::polygon:
       return distance_to_polygon(s.vertices, x);
   }
   return 0.0;
 }
 
-double distance_to_surface(const Shape& s, const Point& x) {
+double distance_to_surface(const Shape<2>& s, const Point& x) {
   switch (s.type) {
-    case Shape::Type::box: {
+    case Shape<2>::Type::box: {
       const Point corners[] = {s.min, Point(s.max.x(), s.min.y()), s.max, Point(s.min.x(), s.max.y())};
       return distance_to_polygon(corners, x);
     }
-    case Shape::Type::circle:
+    case Shape<2>::Type::circle:
       return std::abs((x - s.center).norm() - s.radius);
-    case Shape::Type::polygon:
+    case Shape<2>::Type::polygon:
       return distance_to_polygon(s.vertices, x);
   }
   return 0.0;
 }
 
-bool is_convex(const Shape& s) {
-  if (s.type != Shape::Type::polygon) return true;
+bool is_convex(const Shape<2>& s) {
+  if (s.type != Shape<2>::Type::polygon) return true;
   const auto& v = s.vertices;
   for (std::size_t i = 0; i < v.size(); ++i)
     if (cross(v[(i + 1) % v.size()] - v[i], v[(i + 2) % v.size()] - v[(i + 1) % v.size()]) < 0.0) return false;
   return true;
 }
 
-std::vector<Point> outline(const Shape& s, double dp) {
+std::vector<Point> outline(const Shape<2>& s, double dp) {
   switch (s.type) {
-    case Shape::Type::box:
+    case Shape<2>::Type::box:
       return box_vertices(s);
-    case Shape::Type::circle: {
+    case Shape<2>::Type::circle: {
       const int n = std::max(32, static_cast<int>(std::round(2.0 * pi * s.radius / dp)));
       std::vector<Point> v;
       for (int i = 0; i < n; ++i) {
@@ -168,15 +168,15 @@ std::vector<Point> outline(const Shape& s, double dp) {
       }
       return v;
     }
-    case Shape::Type::polygon:
+    case Shape<2>::Type::polygon:
       return s.vertices;
   }
   return {};
 }
 
-std::vector<Point> body_points(const Shape& s, int layers, double dp) {
+std::vector<Point> body_points(const Shape<2>& s, int layers, double dp) {
   std::vector<Point> points;
-  if (s.type == Shape::Type::box) {
+  if (s.type == Shape<2>::Type::box) {
     const Point size = s.max - s.min;
     const int nx = std::max(1, static_cast<int>(std::round(size.x() / dp)));
     const int ny = std::max(1, static_cast<int>(std::round(size.y() / dp)));
@@ -188,7 +188,7 @@ std::vector<Point> body_points(const Shape& s, int layers, double dp) {
       }
     return points;
   }
-  if (s.type == Shape::Type::circle) {
+  if (s.type == Shape<2>::Type::circle) {
     for (int k = 0; k < layers; ++k) {
       const double r = s.radius - (k + 0.5) * dp;
       if (r < 0.25 * dp) {

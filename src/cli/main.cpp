@@ -12,6 +12,7 @@
 
 #include "impulse/errors.hpp"
 #include "impulse/run.hpp"
+#include "impulse/scene/lattice.hpp"
 #include "impulse/scene/load_scene.hpp"
 #include "impulse/scene/options.hpp"
 #include "impulse/simulation.hpp"
@@ -45,11 +46,13 @@ void print_check(const impulse::Simulation<Dim>& sim) {
   else
     std::printf("particles    %zu fluid, %zu wall, %zu body, %zu total\n", fluid, walls, body_particles, p.size());
   for (const auto& body : sim.bodies()) {
-    const auto* coupled = std::get_if<impulse::bodies::Coupled>(&body.motion);
-    std::printf(
-        "body         %s: %lld particles, centroid (%.6g, %.6g) m, %s\n", body.name.c_str(),
-        static_cast<long long>(body.end_id - body.first_id), body.initial.centre.x(), body.initial.centre.y(),
-        coupled ? ("coupled, mass " + std::to_string(coupled->mass) + " kg per m of depth").c_str() : "prescribed");
+    const auto* coupled = std::get_if<impulse::bodies::Coupled<Dim>>(&body.motion);
+    const std::string motion =
+        coupled ? "coupled, mass " + std::to_string(coupled->mass) + (Dim == 2 ? " kg per m of depth" : " kg")
+                : "prescribed";
+    std::printf("body         %s: %lld particles, centroid %s m, %s\n", body.name.c_str(),
+                static_cast<long long>(body.end_id - body.first_id),
+                impulse::scene::coordinates(body.initial.centre).c_str(), motion.c_str());
   }
   std::printf("dp           %.6g m, h = %.6g m (h/dp = %.3g), kernel support %.6g m\n", s.particle_spacing,
               s.smoothing_length(), s.smoothing_length_ratio, sim.neighbours().support_radius());

@@ -26,7 +26,7 @@ BodyPressureCsv::BodyPressureCsv(const std::string& path, const BodyLoadsOutput&
   if (loads.coefficients()) dynamic_pressure_ = dynamic_pressure(loads, reference_density);
 }
 
-void BodyPressureCsv::write(double time, const bodies::Body& body, const diagnostics::FluidSampler<2>& sampler,
+void BodyPressureCsv::write(double time, const bodies::Body<2>& body, const diagnostics::FluidSampler<2>& sampler,
                             std::span<const double> pressure) {
   for (std::size_t k = 0; k < sensors_.size(); ++k)
     reading_[k] =

@@ -59,7 +59,7 @@ std::string prepare_output_directory(const std::string& directory, const std::st
 
 template <int Dim>
 OutputSeries<Dim>::OutputSeries(const std::string& directory, const Settings<Dim>& scene,
-                                const std::vector<bodies::Body>& bodies, std::optional<double> resume_at)
+                                const std::vector<bodies::Body<Dim>>& bodies, std::optional<double> resume_at)
     : directory_(directory),
       settings_(scene.output),
       fluid_(directory + "/fluid.pvd", resume_at),
@@ -72,7 +72,7 @@ OutputSeries<Dim>::OutputSeries(const std::string& directory, const Settings<Dim
     const auto loads = settings_.body_loads.find(body.name);
     const BodyLoadsOutput* asked = loads == settings_.body_loads.end() ? nullptr : &loads->second;
     body_series_.push_back(
-        {BodyCsv(base + ".csv", settings_.still_water_level, asked, scene.reference_density, resume_at),
+        {BodyCsv<Dim>(base + ".csv", settings_.still_water_level, asked, scene.reference_density, resume_at),
          PvdCollection(base + ".pvd", resume_at), PvdCollection(base + "_outline.pvd", resume_at), nullptr,
          Schedule()});
     if (asked && !asked->sensors.empty()) {
@@ -157,8 +157,7 @@ void OutputSeries<Dim>::write(Simulation<Dim>& sim) {
     write_particles_vtp(directory_ + "/" + name, sim.particles(), Kind::wall, settings_);
     boundary_.add(sim.time(), name);
   }
-  if constexpr (Dim == 2)
-    for (std::size_t b = 0; b < body_series_.size(); ++b) write_body(sim, b);
+  for (std::size_t b = 0; b < body_series_.size(); ++b) write_body(sim, b);
   diagnostics_.write(
       {sim.time(), sim.last_time_step(), sim.step_count(), sim.particles().size(), sim.removed_particles(),
        sim.correction_fallbacks(),
@@ -178,10 +177,14 @@ void OutputSeries<Dim>::write_body(Simulation<Dim>& sim, std::size_t b) {
   write_particles_vtp(directory_ + "/bodies/" + body.name + name, sim.particles(), Kind::body, settings_, {},
                       {body.first_id, body.end_id});
   series.particles.add(sim.time(), body.name + name);
-  std::vector<Vec<2>> outline;
+  std::vector<Vec<Dim>> outline;
   for (const auto& offset : body.outline_offsets) outline.push_back(bodies::point_position(body.state, offset));
   std::snprintf(name, sizeof name, "_outline_%06d.vtp", frame_);
-  write_outline_vtp(directory_ + "/bodies/" + body.name + name, outline, settings_.compression);
+  if constexpr (Dim == 2)
+    write_outline_vtp(directory_ + "/bodies/" + body.name + name, outline, settings_.compression);
+  else
+    write_surface_vtp(directory_ + "/bodies/" + body.name + name, outline, body.outline_triangles,
+                      settings_.compression);
   series.outline.add(sim.time(), body.name + name);
 }
 

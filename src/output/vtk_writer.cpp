@@ -198,6 +198,22 @@ void write_outline_vtp(const std::string& path, std::span<const Vec<2>> outline,
   write_xml<vtkXMLPolyDataWriter>(path, poly.GetPointer(), compression);
 }
 
+void write_surface_vtp(const std::string& path, std::span<const Vec<3>> vertices,
+                       std::span<const std::array<int, 3>> triangles, Compression compression) {
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  for (const auto& x : vertices) points->InsertNextPoint(x.x(), x.y(), x.z());
+  vtkNew<vtkCellArray> polygons;
+  for (const auto& t : triangles) {
+    const vtkIdType ids[] = {t[0], t[1], t[2]};
+    polygons->InsertNextCell(3, ids);
+  }
+  vtkNew<vtkPolyData> poly;
+  poly->SetPoints(points);
+  poly->SetPolys(polygons);
+  write_xml<vtkXMLPolyDataWriter>(path, poly.GetPointer(), compression);
+}
+
 void write_grid_vti(const std::string& path, const Vec<2>& origin, double spacing, int nodes_x, int nodes_y,
                     std::span<const GridField> fields, Compression compression) {
   vtkNew<vtkImageData> image;

@@ -148,9 +148,8 @@ void for_each_fluid_point(const Settings<Dim>& s, const std::vector<Vec<Dim>>& w
   const double dp = s.particle_spacing;
   PointHash<Dim> near_wall(dp);
   for (const auto& x : walls) near_wall.insert(x);
-  if constexpr (Dim == 2)
-    for (const auto& body : s.bodies)
-      for (const auto& x : bodies::body_points(body.shape, body.layers, dp)) near_wall.insert(x);
+  for (const auto& body : s.bodies)
+    for (const auto& x : bodies::body_points(body.shape, body.layers, dp)) near_wall.insert(x);
   const Vec<Dim> origin = s.domain.min;
   std::array<long long, Dim> stride{};  // of a lattice index in the key of `taken`
   long long size = 1;
@@ -201,8 +200,7 @@ void for_each_fluid_point(const Settings<Dim>& s, const std::vector<Vec<Dim>>& w
         if (keep && !region.polygon.empty()) keep = point_in_polygon(p, region.polygon);
       keep = keep && taken.insert(key).second && !near_wall.any_within(p, 0.5 * dp);
       for (const auto& wall : s.walls) keep = keep && !(wall.block && wall.block->contains(p));
-      if constexpr (Dim == 2)
-        for (const auto& body : s.bodies) keep = keep && !bodies::contains(body.shape, p);
+      for (const auto& body : s.bodies) keep = keep && !bodies::contains(body.shape, p);
       if (keep && !visit(region, p)) return;
     } while (next_index(index, first, last));
   }

@@ -1,6 +1,7 @@
 // "bodies": rigid bodies, their shapes and motion laws (docs/scene-format.md, "bodies").
 #include "impulse/scene/load_bodies.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -17,41 +18,84 @@ namespace {
 
 using bodies::Shape;
 
-// The variables a velocity law's formulas may use, in the order the body binds them.
-const std::vector<std::string> law_variables{"t", "x", "y", "angle", "bottom", "top"};
+// The variables a velocity law's formulas may use, in the order the body binds them
+// (bodies/body.cpp, law_arguments).
+template <int Dim>
+std::vector<std::string> law_variables() {
+  if constexpr (Dim == 2)
+    return {"t", "x", "y", "angle", "bottom", "top"};
+  else
+    return {"t", "x", "y", "z", "bottom", "top"};
+}
 
-Shape read_shape(JsonObject& o, const Settings<2>& s) {
+// Every shape's corners (or bounding box) inside the domain, and the shape not smaller than two
+// particle spacings across.
+template <int Dim>
+void check_extent(JsonObject& o, const Settings<Dim>& s, const Shape<Dim>& shape,
+                  const std::vector<Vec<Dim>>& corners) {
+  for (const auto& x : corners)
+    if (!s.domain.contains(x)) throw InputError(s.file, o.path(), "the body lies (partly) outside the domain");
+  const double size = std::pow(std::abs(bodies::volume(shape)), 1.0 / Dim);
+  if (size < 2.0 * s.particle_spacing)
+    throw InputError(s.file, o.path(),
+                     "the body is smaller than two particle spacings (" + std::to_string(size) + " m across)");
+}
+
+Shape<3> read_shape(JsonObject& o, const Settings<3>& s) {
+  if (int(o.has("box")) + int(o.has("sphere")) + int(o.has("cylinder")) != 1)
+    throw InputError(
+        s.file, o.path(),
+        "expected exactly one of \"box\", \"sphere\" or \"cylinder\" (its axis along z), found " + describe(o.raw()));
+  Shape<3> shape;
+  if (o.has("box")) {
+    const Box<3> box = read_box<3>(o, "box");
+    shape.type = Shape<3>::Type::box;
+    shape.min = box.min;
+    shape.max = box.max;
+  } else {
+    const bool sphere = o.has("sphere");
+    JsonObject c = o.object(sphere ? "sphere" : "cylinder");
+    shape.type = sphere ? Shape<3>::Type::sphere : Shape<3>::Type::cylinder;
+    shape.center = as_vector<3>(c.at("center"), c.path_of("center"), s.file);
+    shape.radius = c.positive("radius");
+    if (!sphere) shape.length = c.positive("length");
+    c.finish();
+  }
+  const Vec<3> half = shape.type == Shape<3>::Type::box      ? Vec<3>(0.5 * (shape.max - shape.min))
+                      : shape.type == Shape<3>::Type::sphere ? Vec<3>::Constant(shape.radius)
+                                                             : Vec<3>(shape.radius, shape.radius, 0.5 * shape.length);
+  const Vec<3> c = bodies::centroid(shape);
+  check_extent<3>(o, s, shape, {c - half, c + half});
+  return shape;
+}
+
+Shape<2> read_shape(JsonObject& o, const Settings<2>& s) {
   if (int(o.has("box")) + int(o.has("circle")) + int(o.has("polygon")) != 1)
     throw InputError(s.file, o.path(),
                      "expected exactly one of \"box\", \"circle\" or \"polygon\", found " + describe(o.raw()));
-  Shape shape;
+  Shape<2> shape;
   std::vector<Vec<2>> corners;
   if (o.has("box")) {
     const Box<2> box = read_box<2>(o, "box");
-    shape.type = Shape::Type::box;
+    shape.type = Shape<2>::Type::box;
     shape.min = box.min;
     shape.max = box.max;
     corners = {box.min, box.max};
   } else if (o.has("circle")) {
     JsonObject c = o.object("circle");
-    shape.type = Shape::Type::circle;
+    shape.type = Shape<2>::Type::circle;
     shape.center = as_vector<2>(c.at("center"), c.path_of("center"), s.file);
     shape.radius = c.positive("radius");
     c.finish();
     corners = {shape.center.array() - shape.radius, shape.center.array() + shape.radius};
   } else {
-    shape.type = Shape::Type::polygon;
+    shape.type = Shape<2>::Type::polygon;
     shape.vertices = as_points<2>(o.at("polygon"), o.path_of("polygon"), s.file, 3);
     if (polygon_self_intersects(shape.vertices)) o.fail("polygon", "the polygon intersects itself");
-    if (bodies::area(shape) < 0.0) std::reverse(shape.vertices.begin(), shape.vertices.end());  // counter-clockwise
+    if (bodies::volume(shape) < 0.0) std::reverse(shape.vertices.begin(), shape.vertices.end());  // counter-clockwise
     corners = shape.vertices;
   }
-  for (const auto& x : corners)
-    if (!s.domain.contains(x)) throw InputError(s.file, o.path(), "the body lies (partly) outside the domain");
-  const double size = std::sqrt(std::abs(bodies::area(shape)));
-  if (size < 2.0 * s.particle_spacing)
-    throw InputError(s.file, o.path(),
-                     "the body is smaller than two particle spacings (" + std::to_string(size) + " m across)");
+  check_extent<2>(o, s, shape, corners);
   return shape;
 }
 
@@ -135,57 +179,83 @@ bodies::TableMotion read_table(JsonObject& m, const std::string& scene_file) {
   return table;
 }
 
-bodies::Motion read_motion(JsonObject& o, const Shape& shape, const Settings<2>& s) {
+// "coupled": mass or density, inertia, constraint and start velocities.
+template <int Dim>
+bodies::Coupled<Dim> read_coupled(JsonObject& o, JsonObject& m, const Shape<Dim>& shape, const Settings<Dim>& s) {
+  bodies::Coupled<Dim> c;
+  if (m.has("density") == m.has("mass"))
+    throw InputError(s.file, m.path(),
+                     Dim == 2 ? "a coupled body needs exactly one of \"density\" (kg/m^3) or \"mass\" (kg per metre "
+                                "of depth)"
+                              : "a coupled body needs exactly one of \"density\" (kg/m^3) or \"mass\" (kg)");
+  c.mass = m.has("density") ? m.positive("density") * bodies::volume(shape) : m.positive("mass");
+  c.inertia = c.mass * bodies::inertia_per_mass(shape);
+  if constexpr (Dim == 2) {
+    if (m.has("inertia")) c.inertia = m.positive("inertia");
+    c.angular_velocity = m.number("angular_velocity", 0.0);
+  } else {
+    if (m.has("inertia")) {
+      c.inertia = as_vector<3>(m.at("inertia"), m.path_of("inertia"), s.file);
+      if (!(c.inertia.minCoeff() > 0.0))
+        m.fail("inertia",
+               "expected the three principal moments (kg m^2, about x, y, z through the centroid), each > 0");
+    }
+    if (m.has("angular_velocity"))
+      c.angular_velocity = as_vector<3>(m.at("angular_velocity"), m.path_of("angular_velocity"), s.file);
+  }
+  c.constraint = read_option(m, options::constraint);
+  if (m.has("rotation")) {
+    if (!m.at("rotation").is_boolean())
+      m.fail("rotation", "expected true or false, found " + describe(m.at("rotation")));
+    c.rotation = m.at("rotation").get<bool>();
+  }
+  c.friction = m.number("friction", 0.5);
+  if (c.friction < 0.0) m.fail("friction", "expected a coefficient >= 0, found " + describe(m.at("friction")));
+  if (m.has("velocity")) c.velocity = as_vector<Dim>(m.at("velocity"), m.path_of("velocity"), s.file);
+  if (!bodies::is_convex(shape))
+    throw InputError(s.file, o.path_of("polygon"), "a coupled body must be convex (Bullet collides convex shapes)");
+  return c;
+}
+
+template <int Dim>
+bodies::Motion<Dim> read_motion(JsonObject& o, const Shape<Dim>& shape, const Settings<Dim>& s) {
   JsonObject m = o.object("motion");
-  const std::string type =
-      m.choice("type", {"fixed", "velocity", "sinusoidal", "rotation", "table", "coupled"}, "fixed");
-  bodies::Motion motion = bodies::Fixed{};
+  const std::vector<std::string> types =
+      Dim == 2 ? std::vector<std::string>{"fixed", "velocity", "sinusoidal", "rotation", "table", "coupled"}
+               : std::vector<std::string>{"fixed", "velocity", "sinusoidal", "coupled"};
+  const std::string type = m.choice("type", types, "fixed");
+  bodies::Motion<Dim> motion = bodies::Fixed{};
   if (type == "velocity") {
     std::map<std::string, double> constants;
     if (m.has("constants")) constants = read_constants(m.object("constants"));
-    bodies::VelocityLaw law;
+    bodies::VelocityLaw<Dim> law;
+    const auto variables = law_variables<Dim>();
     const json& v = m.at("velocity");
-    if (!v.is_array() || v.size() != 2)
-      m.fail("velocity",
-             "expected [u, v], each a number or a formula of t, x, y, angle, bottom and top, found " + describe(v));
-    for (std::size_t d = 0; d < 2; ++d)
+    if (!v.is_array() || v.size() != Dim)
+      m.fail("velocity", std::string(Dim == 2 ? "expected [u, v]" : "expected [u, v, w]") +
+                             ", each a number or a formula of " + names_of(variables) + ", found " + describe(v));
+    for (std::size_t d = 0; d < Dim; ++d)
       law.velocity[d] =
-          read_formula(v[d], m.path_of("velocity") + "/" + std::to_string(d), s.file, constants, law_variables);
-    if (m.has("angular_velocity")) law.angular_velocity = read_formula(m, "angular_velocity", constants, law_variables);
-    if (m.has("stop_when")) law.stop_when = read_formula(m, "stop_when", constants, law_variables);
+          read_formula(v[d], m.path_of("velocity") + "/" + std::to_string(d), s.file, constants, variables);
+    if constexpr (Dim == 2) {
+      if (m.has("angular_velocity")) law.angular_velocity = read_formula(m, "angular_velocity", constants, variables);
+    }
+    if (m.has("stop_when")) law.stop_when = read_formula(m, "stop_when", constants, variables);
     motion = law;
   } else if (type == "sinusoidal") {
-    bodies::SinusoidalTranslation law;
-    law.amplitude = as_vector<2>(m.at("amplitude"), m.path_of("amplitude"), s.file);
+    bodies::SinusoidalTranslation<Dim> law;
+    law.amplitude = as_vector<Dim>(m.at("amplitude"), m.path_of("amplitude"), s.file);
     law.period = m.positive("period");
     law.phase = m.number("phase", 0.0);
     motion = law;
-  } else if (type == "rotation") {
-    motion =
-        bodies::RotationAbout{as_vector<2>(m.at("pivot"), m.path_of("pivot"), s.file), m.number("angular_velocity")};
-  } else if (type == "table") {
-    motion = read_table(m, s.file);
   } else if (type == "coupled") {
-    bodies::Coupled c;
-    if (m.has("density") == m.has("mass"))
-      throw InputError(s.file, m.path(),
-                       "a coupled body needs exactly one of \"density\" (kg/m^3) or \"mass\" (kg per metre of depth)");
-    c.mass = m.has("density") ? m.positive("density") * bodies::area(shape) : m.positive("mass");
-    c.inertia = c.mass * bodies::polar_moment_per_mass(shape);
-    if (m.has("inertia")) c.inertia = m.positive("inertia");
-    c.constraint = read_option(m, options::constraint);
-    if (m.has("rotation")) {
-      if (!m.at("rotation").is_boolean())
-        m.fail("rotation", "expected true or false, found " + describe(m.at("rotation")));
-      c.rotation = m.at("rotation").get<bool>();
-    }
-    c.friction = m.number("friction", 0.5);
-    if (c.friction < 0.0) m.fail("friction", "expected a coefficient >= 0, found " + describe(m.at("friction")));
-    if (m.has("velocity")) c.velocity = as_vector<2>(m.at("velocity"), m.path_of("velocity"), s.file);
-    c.angular_velocity = m.number("angular_velocity", 0.0);
-    if (!bodies::is_convex(shape))
-      throw InputError(s.file, o.path_of("polygon"), "a coupled body must be convex (Bullet collides convex shapes)");
-    motion = c;
+    motion = read_coupled(o, m, shape, s);
+  } else if constexpr (Dim == 2) {
+    if (type == "rotation")
+      motion =
+          bodies::RotationAbout{as_vector<2>(m.at("pivot"), m.path_of("pivot"), s.file), m.number("angular_velocity")};
+    else if (type == "table")
+      motion = read_table(m, s.file);
   }
   m.finish();
   return motion;
@@ -194,7 +264,7 @@ bodies::Motion read_motion(JsonObject& o, const Shape& shape, const Settings<2>&
 // "pressure_sensors" and "load_reference": what bodies/<name>.csv and <name>_pressure.csv add.
 // A sensor must lie on the body's surface (within one particle spacing of it, as the body's
 // boundary particles do); its interval defaults to the frames' (read_output fills it in).
-BodyLoadsOutput read_loads(JsonObject& o, const Shape& shape, const Settings<2>& s) {
+BodyLoadsOutput read_loads(JsonObject& o, const Shape<2>& shape, const Settings<2>& s) {
   BodyLoadsOutput loads;
   if (o.has("pressure_sensors")) {
     JsonObject p = o.object("pressure_sensors");
@@ -223,24 +293,18 @@ BodyLoadsOutput read_loads(JsonObject& o, const Shape& shape, const Settings<2>&
 
 }  // namespace
 
-template <>
-void read_bodies(JsonObject& root, Settings<3>& s) {
-  if (root.has("bodies") && root.at("bodies") != json::array())
-    throw InputError(s.file, root.path_of("bodies"), "rigid bodies are 2D so far; a 3D scene cannot have them");
-}
-
-template <>
-void read_bodies(JsonObject& root, Settings<2>& s) {
+template <int Dim>
+void read_bodies(JsonObject& root, Settings<Dim>& s) {
   if (!root.has("bodies")) return;
   const json& list = root.at("bodies");
   const std::string path = root.path_of("bodies");
   if (!list.is_array()) throw InputError(s.file, path, "expected an array of bodies, found " + describe(list));
-  if (!list.empty() && (s.periodic[0] || s.periodic[1]))
+  if (!list.empty() && std::find(s.periodic.begin(), s.periodic.end(), true) != s.periodic.end())
     throw InputError(s.file, path, "bodies in a periodic domain are not supported");
   std::set<std::string> names;
   for (std::size_t k = 0; k < list.size(); ++k) {
     JsonObject o(list[k], path + "/" + std::to_string(k), s.file);
-    bodies::BodySpec body;
+    bodies::BodySpec<Dim> body;
     body.json_path = o.path();
     body.name = o.string("name");
     const bool usable = !body.name.empty() &&
@@ -252,12 +316,20 @@ void read_bodies(JsonObject& root, Settings<2>& s) {
     if (!names.insert(body.name).second) o.fail("name", "another body already has the name \"" + body.name + "\"");
     body.shape = read_shape(o, s);
     body.layers = o.integer("layers", 3, 1, 10);
-    body.motion = o.has("motion") ? read_motion(o, body.shape, s) : bodies::Motion{bodies::Fixed{}};
-    if (o.has("pressure_sensors") || o.has("load_reference"))
-      s.output.body_loads[body.name] = read_loads(o, body.shape, s);
+    body.motion = o.has("motion") ? read_motion(o, body.shape, s) : bodies::Motion<Dim>{bodies::Fixed{}};
+    if constexpr (Dim == 2) {
+      if (o.has("pressure_sensors") || o.has("load_reference"))
+        s.output.body_loads[body.name] = read_loads(o, body.shape, s);
+    } else {
+      for (const char* key : {"pressure_sensors", "load_reference"})
+        if (o.has(key)) o.fail(key, "pressure sensors and force coefficients are 2D so far");
+    }
     o.finish();
     s.bodies.push_back(std::move(body));
   }
 }
+
+template void read_bodies(JsonObject&, Settings<2>&);
+template void read_bodies(JsonObject&, Settings<3>&);
 
 }  // namespace impulse::scene

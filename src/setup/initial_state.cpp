@@ -28,7 +28,7 @@ namespace {
 // Mass = initial density x dp^Dim: the lattice then sums to that density.
 template <int Dim>
 ParticleSet<Dim> create_particles(const Settings<Dim>& s, const fluid::TaitEquationOfState& eos,
-                                  std::vector<bodies::Body>& bodies) {
+                                  std::vector<bodies::Body<Dim>>& bodies) {
   const double dp = s.particle_spacing;
   const auto walls = scene::wall_points(s);
   const auto fluid = scene::fluid_points(s, walls);
@@ -82,16 +82,15 @@ ParticleSet<Dim> create_particles(const Settings<Dim>& s, const fluid::TaitEquat
     const double rho = hydrostatic_density(x, widest + 2);
     particles.add(x, Vec<Dim>::Zero(), rho, rho * cell_volume, Kind::wall);
   }
-  if constexpr (Dim == 2)
-    for (const auto& spec : s.bodies) {
-      bodies.push_back(bodies::make_body(spec, dp, static_cast<std::int64_t>(particles.size())));
-      const auto& body = bodies.back();
-      for (const auto& offset : body.particle_offsets) {
-        const Vec<Dim> x = bodies::point_position(body.state, offset);
-        const double rho = hydrostatic_density(x, spec.layers + 2);
-        particles.add(x, bodies::point_velocity(body.state, x), rho, rho * cell_volume, Kind::body);
-      }
+  for (const auto& spec : s.bodies) {
+    bodies.push_back(bodies::make_body(spec, dp, static_cast<std::int64_t>(particles.size())));
+    const auto& body = bodies.back();
+    for (const auto& offset : body.particle_offsets) {
+      const Vec<Dim> x = bodies::point_position(body.state, offset);
+      const double rho = hydrostatic_density(x, spec.layers + 2);
+      particles.add(x, bodies::point_velocity(body.state, x), rho, rho * cell_volume, Kind::body);
     }
+  }
   return particles;
 }
 
@@ -103,7 +102,7 @@ InitialState<Dim> initial_state(const Settings<Dim>& settings) {
                                        settings.background_pressure};
   InitialState<Dim> out;
   out.particles = create_particles(settings, eos, out.bodies);
-  if constexpr (Dim == 2) out.bullet = bodies::make_bullet_world(settings, out.bodies);
+  out.bullet = bodies::make_bullet_world(settings, out.bodies);
   return out;
 }
 

@@ -9,30 +9,26 @@ namespace impulse::passes {
 
 template <int Dim>
 void move_bodies(State<Dim>& s, const Methods<Dim>& m, double dt, BodyStage stage) {
-  if constexpr (Dim != 2) {
-    return;  // rigid bodies are 2D (bodies/body.hpp); set-up gives a 3D state none
-  } else {
-    for (auto& body : s.bodies) {
-      if (!body.coupled())
-        body.state = bodies::prescribed_state(body, s.time, dt);
-      else if (stage == BodyStage::predictor)
-        body.state = bodies::predicted_coupled_state(body, m.settings.gravity, dt);
-      else
-        s.bullet->apply_load(body.bullet_index, body.fluid_force, body.fluid_torque);
-    }
-    if (s.bullet && stage == BodyStage::final) {
-      s.bullet->step(dt);
-      for (auto& body : s.bodies)
-        if (body.coupled()) body.state = s.bullet->state(body.bullet_index);
-    }
-    if (stage == BodyStage::final && dt > 0.0)
-      for (auto& body : s.bodies) {
-        body.acceleration = (body.state.velocity - body.start.velocity) / dt;
-        body.angular_acceleration = (body.state.angular_velocity - body.start.angular_velocity) / dt;
-      }
-    auto& p = s.particles;
-    bodies::place_body_particles(s.bodies, p.id, p.kind, p.position, p.velocity);
+  for (auto& body : s.bodies) {
+    if (!body.coupled())
+      body.state = bodies::prescribed_state(body, s.time, dt);
+    else if (stage == BodyStage::predictor)
+      body.state = bodies::predicted_coupled_state(body, m.settings.gravity, dt);
+    else
+      s.bullet->apply_load(body.bullet_index, body.fluid_force, body.fluid_torque);
   }
+  if (s.bullet && stage == BodyStage::final) {
+    s.bullet->step(dt);
+    for (auto& body : s.bodies)
+      if (body.coupled()) body.state = s.bullet->state(body.bullet_index);
+  }
+  if (stage == BodyStage::final && dt > 0.0)
+    for (auto& body : s.bodies) {
+      body.acceleration = (body.state.velocity - body.start.velocity) / dt;
+      body.angular_acceleration = (body.state.angular_velocity - body.start.angular_velocity) / dt;
+    }
+  auto& p = s.particles;
+  bodies::place_body_particles<Dim>(s.bodies, p.id, p.kind, p.position, p.velocity);
 }
 
 template <int Dim>

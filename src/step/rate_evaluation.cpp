@@ -203,12 +203,11 @@ std::vector<Stage> rate_evaluation(State<Dim>& s, const Methods<Dim>& m, const b
   if (m.settings.body_force[0])
     out.push_back(
         {"body force", Dim == 2 ? "formulas of x, y" : "formulas of x, y, z", [&s, &m] { add_body_force(s, m); }});
-  if constexpr (Dim == 2)  // rigid bodies are 2D (bodies/body.hpp)
-    if (!s.bodies.empty())
-      out.push_back({"loads on bodies", "pressure and viscous forces of the fluid on each body", [&s] {
-                       auto& p = s.particles;
-                       bodies::sum_fluid_loads(p.id, p.kind, p.position, p.mass, p.acceleration, s.bodies);
-                     }});
+  if (!s.bodies.empty())
+    out.push_back({"loads on bodies", "pressure and viscous forces of the fluid on each body", [&s] {
+                     auto& p = s.particles;
+                     bodies::sum_fluid_loads<Dim>(p.id, p.kind, p.position, p.mass, p.acceleration, s.bodies);
+                   }});
   return out;
 }
 

@@ -12,16 +12,16 @@ using namespace impulse::bodies;
 
 namespace {
 
-Shape box(double width, double height) {
-  Shape s;
-  s.type = Shape::Type::box;
+Shape<2> box(double width, double height) {
+  Shape<2> s;
+  s.type = Shape<2>::Type::box;
   s.min = Vec<2>(-0.5 * width, -0.5 * height);
   s.max = Vec<2>(0.5 * width, 0.5 * height);
   return s;
 }
 
-Coupled properties(double mass, double friction) {
-  Coupled c;
+Coupled<2> properties(double mass, double friction) {
+  Coupled<2> c;
   c.mass = mass;
   c.inertia = mass * 0.01;
   c.friction = friction;
@@ -34,9 +34,9 @@ Coupled properties(double mass, double friction) {
 TEST(BulletWorld, FreeFallMatchesSemiImplicitEulerExactly) {
   const double g = 9.81, dt = 1e-3;
   const int N = 500;
-  BulletWorld world(Vec<2>(0.0, -g), 1e-3);
+  BulletWorld<2> world(Vec<2>(0.0, -g), 1e-3);
   const int body =
-      world.add_body(box(0.1, 0.1), BodyState{Vec<2>(0.0, 10.0), 0.0, Vec<2>::Zero(), 0.0}, properties(1.0, 0.5));
+      world.add_body(box(0.1, 0.1), BodyState<2>{Vec<2>(0.0, 10.0), 0.0, Vec<2>::Zero(), 0.0}, properties(1.0, 0.5));
   for (int n = 0; n < N; ++n) world.step(dt);
   const double t = N * dt;
   const double fallen = 10.0 - world.state(body).centre.y();
@@ -51,15 +51,16 @@ TEST(BulletWorld, FreeFallMatchesSemiImplicitEulerExactly) {
 // A flat block on a dry 45-degree slope slides with a = g (sin theta - mu cos theta).
 TEST(BulletWorld, BlockOnSlopeSlidesWithCoulombFriction) {
   const double g = 9.81, mu = 0.3, theta = pi / 4.0, dt = 1e-3;
-  BulletWorld world(Vec<2>(0.0, -g), 1e-3);
+  BulletWorld<2> world(Vec<2>(0.0, -g), 1e-3);
   const std::vector<Vec<2>> slope{Vec<2>(-1.0, 3.0), Vec<2>(3.0, -1.0)};  // solid below
   for (const auto& slab : polyline_slabs(slope, true, 0.2))
     world.add_static_box(slab.centre, slab.angle, slab.half_size);
   const double height = 0.05;
   const Vec<2> normal(std::sin(theta), std::cos(theta));
   const Vec<2> on_slope(0.5, 1.5);
-  const int body = world.add_body(
-      box(0.2, height), BodyState{on_slope + 0.5 * height * normal, -theta, Vec<2>::Zero(), 0.0}, properties(2.0, mu));
+  const int body =
+      world.add_body(box(0.2, height), BodyState<2>{on_slope + 0.5 * height * normal, -theta, Vec<2>::Zero(), 0.0},
+                     properties(2.0, mu));
   const Vec<2> down(std::cos(theta), -std::sin(theta));
   double speed_early = 0.0;
   for (int n = 1; n <= 400; ++n) {
@@ -73,18 +74,19 @@ TEST(BulletWorld, BlockOnSlopeSlidesWithCoulombFriction) {
   // It stays on the slope: no bounce off, no sinking in (within the collision margin).
   const Vec<2> from_slope = world.state(body).centre - on_slope;
   EXPECT_NEAR(from_slope.dot(normal), 0.5 * height, 2e-3);
-  EXPECT_NEAR(world.state(body).angle, -theta, 1e-3);
+  EXPECT_NEAR(world.state(body).orientation, -theta, 1e-3);
 }
 
 // A dense block dropped onto a tank floor comes to rest on it.
 TEST(BulletWorld, BodyRestsOnTankFloor) {
-  BulletWorld world(Vec<2>(0.0, -9.81), 1e-3);
+  BulletWorld<2> world(Vec<2>(0.0, -9.81), 1e-3);
   for (const auto& slab : tank_slabs(Vec<2>(0.0, 0.0), Vec<2>(1.0, 1.0), 0.1))
     world.add_static_box(slab.centre, slab.angle, slab.half_size);
-  Shape circle;
-  circle.type = Shape::Type::circle;
+  Shape<2> circle;
+  circle.type = Shape<2>::Type::circle;
   circle.radius = 0.05;
-  const int body = world.add_body(circle, BodyState{Vec<2>(0.5, 0.3), 0.0, Vec<2>::Zero(), 0.0}, properties(1.0, 0.5));
+  const int body =
+      world.add_body(circle, BodyState<2>{Vec<2>(0.5, 0.3), 0.0, Vec<2>::Zero(), 0.0}, properties(1.0, 0.5));
   for (int n = 0; n < 2000; ++n) world.step(1e-3);
   EXPECT_NEAR(world.state(body).centre.y(), 0.05, 1e-3);
   EXPECT_NEAR(world.state(body).velocity.norm(), 0.0, 1e-3);
@@ -94,13 +96,14 @@ TEST(BulletWorld, BodyRestsOnTankFloor) {
 // and the bodies do not pass through each other (contact surfaces `contact_offset` out).
 TEST(BulletWorld, BodiesCollideAndKeepMomentum) {
   const double offset = 0.0025;
-  BulletWorld world(Vec<2>::Zero(), 1e-3, offset);
-  Shape circle;
-  circle.type = Shape::Type::circle;
+  BulletWorld<2> world(Vec<2>::Zero(), 1e-3, offset);
+  Shape<2> circle;
+  circle.type = Shape<2>::Type::circle;
   circle.radius = 0.05;
-  const int a = world.add_body(circle, BodyState{Vec<2>(0.0, 0.0), 0.0, Vec<2>(1.0, 0.0), 0.0}, properties(2.0, 0.0));
+  const int a =
+      world.add_body(circle, BodyState<2>{Vec<2>(0.0, 0.0), 0.0, Vec<2>(1.0, 0.0), 0.0}, properties(2.0, 0.0));
   const int b =
-      world.add_body(box(0.1, 0.1), BodyState{Vec<2>(0.3, 0.01), 0.0, Vec<2>::Zero(), 0.0}, properties(1.0, 0.0));
+      world.add_body(box(0.1, 0.1), BodyState<2>{Vec<2>(0.3, 0.01), 0.0, Vec<2>::Zero(), 0.0}, properties(1.0, 0.0));
   double closest = 1e9;
   for (int n = 0; n < 1000; ++n) {
     world.step(1e-3);

@@ -19,10 +19,10 @@ using namespace impulse;
 
 namespace {
 
-bodies::BodySpec square_body(double side, const Vec<2>& centre, bodies::Motion motion) {
-  bodies::BodySpec spec;
+bodies::BodySpec<2> square_body(double side, const Vec<2>& centre, bodies::Motion<2> motion) {
+  bodies::BodySpec<2> spec;
   spec.name = "square";
-  spec.shape.type = bodies::Shape::Type::box;
+  spec.shape.type = bodies::Shape<2>::Type::box;
   spec.shape.min = centre.array() - 0.5 * side;
   spec.shape.max = centre.array() + 0.5 * side;
   spec.motion = std::move(motion);
@@ -32,15 +32,15 @@ bodies::BodySpec square_body(double side, const Vec<2>& centre, bodies::Motion m
 }  // namespace
 
 TEST(Coupling, BodyParticlesFollowThePoseExactly) {
-  std::vector<bodies::Body> bodies{bodies::make_body(square_body(0.2, Vec<2>(0.3, 0.4), bodies::Fixed{}), 0.02, 0)};
-  bodies::Body& body = bodies[0];
+  std::vector<bodies::Body<2>> bodies{bodies::make_body(square_body(0.2, Vec<2>(0.3, 0.4), bodies::Fixed{}), 0.02, 0)};
+  bodies::Body<2>& body = bodies[0];
   const std::size_t n = body.particle_offsets.size();
   std::vector<std::int64_t> id(n);
   for (std::size_t i = 0; i < n; ++i) id[i] = static_cast<std::int64_t>(n - 1 - i);  // any order
   std::vector<Kind> kind(n, Kind::body);
   std::vector<Vec<2>> position(n), velocity(n);
-  body.state = bodies::BodyState{Vec<2>(1.0, -0.5), 0.7, Vec<2>(0.2, -0.1), 3.0};
-  bodies::place_body_particles(bodies, id, kind, position, velocity);
+  body.state = bodies::BodyState<2>{Vec<2>(1.0, -0.5), 0.7, Vec<2>(0.2, -0.1), 3.0};
+  bodies::place_body_particles<2>(bodies, id, kind, position, velocity);
   const double c = std::cos(0.7), s = std::sin(0.7);
   for (std::size_t i = 0; i < n; ++i) {
     const Vec<2> x0 = body.particle_offsets[static_cast<std::size_t>(id[i])];
@@ -63,7 +63,7 @@ TEST(Coupling, BodyParticlesFollowThePoseExactly) {
 // every (body particle, fluid particle) pair: pressure and artificial viscosity.
 TEST(Coupling, LoadIsTheSumOfThePairForces) {
   const double dp = 0.02, h = 1.5 * dp;
-  std::vector<bodies::Body> bodies{bodies::make_body(square_body(0.2, Vec<2>(0.0, 0.0), bodies::Fixed{}), dp, 0)};
+  std::vector<bodies::Body<2>> bodies{bodies::make_body(square_body(0.2, Vec<2>(0.0, 0.0), bodies::Fixed{}), dp, 0)};
   bodies[0].state.angular_velocity = 2.0;
   ParticleSet<2> p;
   std::mt19937 random(7);
@@ -91,7 +91,7 @@ TEST(Coupling, LoadIsTheSumOfThePairForces) {
                                 p.sound_speed, p.mass,     p.kind,    p.velocity};
   fluid::continuity_and_momentum<2, fluid::NoCorrection>(kernel, viscosity, boundaries::OpenSpace<2>{}, neighbours, in,
                                                          Vec<2>(0.0, -9.81), {density_rate, acceleration, signal});
-  bodies::sum_fluid_loads(p.id, p.kind, p.position, p.mass, acceleration, bodies);
+  bodies::sum_fluid_loads<2>(p.id, p.kind, p.position, p.mass, acceleration, bodies);
 
   Vec<2> force = Vec<2>::Zero();
   double torque = 0.0, scale = 0.0;
@@ -162,15 +162,15 @@ TEST(Coupling, FluidPlusCoupledBodyConserveMomentum) {
 // The lowest and highest points of a body (the `bottom`, `top` of motion laws and of
 // bodies/<name>.csv): exact for a circle, the outline's vertices otherwise.
 TEST(Coupling, VerticalExtentOfABody) {
-  bodies::BodySpec spec = square_body(0.2, Vec<2>(0.0, 0.0), bodies::Fixed{});
-  spec.shape.type = bodies::Shape::Type::circle;
+  bodies::BodySpec<2> spec = square_body(0.2, Vec<2>(0.0, 0.0), bodies::Fixed{});
+  spec.shape.type = bodies::Shape<2>::Type::circle;
   spec.shape.center = Vec<2>(0.5, 0.365);
   spec.shape.radius = 0.055;
   const auto circle = bodies::make_body(spec, 0.005, 0);  // 69 outline vertices: none at the bottom
   EXPECT_DOUBLE_EQ(circle.vertical_extent(circle.state).first, 0.31);
   EXPECT_DOUBLE_EQ(circle.vertical_extent(circle.state).second, 0.42);
   auto square = bodies::make_body(square_body(0.2, Vec<2>(0.0, 0.0), bodies::Fixed{}), 0.02, 0);
-  square.state.angle = pi / 4.0;  // on its corner
+  square.state.orientation = pi / 4.0;  // on its corner
   EXPECT_NEAR(square.vertical_extent(square.state).first, -0.1 * std::sqrt(2.0), 1e-15);
 }
 

@@ -27,7 +27,7 @@ json scene_with_motion(const json& motion) {
   return scene;
 }
 
-bodies::Body body_with(const json& motion) {
+bodies::Body<2> body_with(const json& motion) {
   const auto settings = parse_scene(scene_with_motion(motion), "motion.json");
   return bodies::make_body(settings.bodies[0], settings.particle_spacing, 0);
 }
@@ -42,7 +42,7 @@ std::string error_of(const json& motion) {
 }
 
 // Steps a prescribed body as the simulation does: from the state at the start of each step.
-void advance(bodies::Body& body, double& t, double dt, int steps) {
+void advance(bodies::Body<2>& body, double& t, double dt, int steps) {
   for (int n = 0; n < steps; ++n) {
     body.start = body.state;
     body.state = bodies::prescribed_state(body, t, dt);
@@ -88,7 +88,7 @@ TEST(MotionLaw, TableIsInterpolatedLinearlyAndEndsAtRest) {
   advance(body, t, 0.05, 1);
   EXPECT_NEAR(body.state.centre.y(), 0.405 - 0.01, 1e-15);
   EXPECT_NEAR(body.state.velocity.y(), -0.2, 1e-12);
-  EXPECT_NEAR(body.state.angle, 0.05, 1e-15);
+  EXPECT_NEAR(body.state.orientation, 0.05, 1e-15);
   advance(body, t, 0.05, 3);  // t = 0.2
   EXPECT_NEAR(body.state.centre.y(), 0.405 - 0.06, 1e-15);
   EXPECT_NEAR(body.state.velocity.y(), -0.4, 1e-12);
@@ -108,7 +108,7 @@ TEST(MotionLaw, SinusoidalAndRotationLaws) {
   t = 0.0;
   advance(flap, t, 0.1, 2);
   const double angle = 0.3;
-  EXPECT_NEAR(flap.state.angle, angle, 1e-15);
+  EXPECT_NEAR(flap.state.orientation, angle, 1e-15);
   EXPECT_NEAR(flap.state.centre.x(), 0.15 - 0.2 * std::sin(angle), 1e-15);
   EXPECT_NEAR(flap.state.centre.y(), 0.205 + 0.2 * std::cos(angle), 1e-15);
   EXPECT_NEAR(flap.state.velocity.x(), -1.5 * 0.2 * std::cos(angle), 1e-14);

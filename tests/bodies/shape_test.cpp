@@ -1,4 +1,4 @@
-// Body shapes: mass properties against closed forms, and boundary particles that fill the
+// Body<2> shapes: mass properties against closed forms, and boundary particles that fill the
 // requested layers at the requested spacing.
 #include "impulse/bodies/shape.hpp"
 
@@ -13,9 +13,9 @@ using namespace impulse::bodies;
 
 namespace {
 
-Shape wedge() {  // Heinrich's right triangle, legs 0.5 m
-  Shape s;
-  s.type = Shape::Type::polygon;
+Shape<2> wedge() {  // Heinrich's right triangle, legs 0.5 m
+  Shape<2> s;
+  s.type = Shape<2>::Type::polygon;
   s.vertices = {Vec<2>(0.0, 0.0), Vec<2>(0.5, 0.0), Vec<2>(0.0, 0.5)};
   return s;
 }
@@ -40,28 +40,28 @@ double distance_to_outline(const Vec<2>& x, const std::vector<Vec<2>>& v) {
 }  // namespace
 
 TEST(Shape, TriangleMassProperties) {
-  const Shape s = wedge();
-  EXPECT_NEAR(area(s), 0.125, 1e-15);
+  const Shape<2> s = wedge();
+  EXPECT_NEAR(volume(s), 0.125, 1e-15);
   EXPECT_NEAR(centroid(s).x(), 0.5 / 3.0, 1e-15);
   EXPECT_NEAR(centroid(s).y(), 0.5 / 3.0, 1e-15);
-  EXPECT_NEAR(polar_moment_per_mass(s), (0.25 + 0.25) / 18.0, 1e-15);  // (a^2 + b^2) / 18
+  EXPECT_NEAR(inertia_per_mass(s), (0.25 + 0.25) / 18.0, 1e-15);  // (a^2 + b^2) / 18
   EXPECT_TRUE(is_convex(s));
 }
 
 TEST(Shape, BoxAndCircleMassProperties) {
-  Shape box;
+  Shape<2> box;
   box.min = Vec<2>(1.0, 2.0);
   box.max = Vec<2>(1.3, 2.4);
-  EXPECT_NEAR(area(box), 0.12, 1e-15);
-  EXPECT_NEAR(polar_moment_per_mass(box), (0.09 + 0.16) / 12.0, 1e-15);
-  Shape circle;
-  circle.type = Shape::Type::circle;
+  EXPECT_NEAR(volume(box), 0.12, 1e-15);
+  EXPECT_NEAR(inertia_per_mass(box), (0.09 + 0.16) / 12.0, 1e-15);
+  Shape<2> circle;
+  circle.type = Shape<2>::Type::circle;
   circle.radius = 0.055;
-  EXPECT_NEAR(polar_moment_per_mass(circle), 0.5 * 0.055 * 0.055, 1e-15);
+  EXPECT_NEAR(inertia_per_mass(circle), 0.5 * 0.055 * 0.055, 1e-15);
 }
 
 TEST(Shape, BoxParticlesFillTheLayersOnAFittingLattice) {
-  Shape box;
+  Shape<2> box;
   box.min = Vec<2>(0.0, 0.205);
   box.max = Vec<2>(0.3, 0.605);
   const double dp = 0.015;
@@ -76,8 +76,8 @@ TEST(Shape, BoxParticlesFillTheLayersOnAFittingLattice) {
 }
 
 TEST(Shape, CircleParticlesSitOnRingsAtDp) {
-  Shape circle;
-  circle.type = Shape::Type::circle;
+  Shape<2> circle;
+  circle.type = Shape<2>::Type::circle;
   circle.center = Vec<2>(0.5, 0.4);
   circle.radius = 0.055;
   const double dp = 0.005;
@@ -97,7 +97,7 @@ TEST(Shape, CircleParticlesSitOnRingsAtDp) {
 }
 
 TEST(Shape, PolygonParticlesCoverTheSurfaceWithoutCrowding) {
-  const Shape s = wedge();
+  const Shape<2> s = wedge();
   const double dp = 0.02;
   const auto points = body_points(s, 3, dp);
   EXPECT_GE(smallest_distance(points), 0.5 * dp);
@@ -121,18 +121,18 @@ TEST(Shape, PolygonParticlesCoverTheSurfaceWithoutCrowding) {
 }
 
 TEST(Shape, DepthInsideIsTheDistanceToTheSurface) {
-  Shape box;
+  Shape<2> box;
   box.min = Vec<2>(1.0, 2.0);
   box.max = Vec<2>(1.3, 2.4);
   EXPECT_NEAR(depth_inside(box, Vec<2>(1.15, 2.2)), 0.15, 1e-15);  // centre: the nearer sides
   EXPECT_NEAR(depth_inside(box, Vec<2>(1.29, 2.2)), 0.01, 1e-15);
   EXPECT_EQ(depth_inside(box, Vec<2>(1.31, 2.2)), 0.0);  // outside
-  Shape circle;
-  circle.type = Shape::Type::circle;
+  Shape<2> circle;
+  circle.type = Shape<2>::Type::circle;
   circle.center = Vec<2>(0.5, 0.5);
   circle.radius = 0.055;
   EXPECT_NEAR(depth_inside(circle, Vec<2>(0.5, 0.46)), 0.015, 1e-15);
-  const Shape triangle = wedge();
+  const Shape<2> triangle = wedge();
   // The incentre of the 0.5 m right triangle lies r = (a + b - c)/2 from every side.
   const double r = (0.5 + 0.5 - 0.5 * std::sqrt(2.0)) / 2.0;
   EXPECT_NEAR(depth_inside(triangle, Vec<2>(r, r)), r, 1e-12);

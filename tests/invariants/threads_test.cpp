@@ -13,9 +13,9 @@ namespace {
 
 std::map<std::int64_t, std::pair<Vec<2>, double>> run_with(int threads, const std::string& integrator) {
   omp_set_num_threads(threads);
-  Simulation<2> sim(load_scene(IMPULSE_SOURCE_DIR "/scenes/dam_break_2d.json",
-                               {"/particle_spacing=0.0028575",
-                                "/time={\"integrator\": \"" + integrator + "\", \"cfl\": 0.2, \"end\": 0.4}"}));
+  Simulation<2> sim(load_scene(
+      IMPULSE_SOURCE_DIR "/scenes/dam_break_2d.json",
+      {"/particle_spacing=0.0028575", "/time={\"integrator\": \"" + integrator + "\", \"cfl\": 0.2, \"end\": 0.4}"}));
   for (int n = 0; n < 300; ++n) sim.step();
   std::map<std::int64_t, std::pair<Vec<2>, double>> state;
   const auto& p = sim.particles();
@@ -42,7 +42,7 @@ TEST_P(Threads, OneAndTwoThreadsAgree) {
 
 INSTANTIATE_TEST_SUITE_P(Integrators, Threads, ::testing::Values("predictor_corrector", "verlet", "kick_drift_kick"));
 
-// Coupled bodies: the fluid's load is reduced serially in particle order, and Bullet runs on one
+// Coupled<2> bodies: the fluid's load is reduced serially in particle order, and Bullet runs on one
 // thread, so the bodies' states are the same bits on 1 and 2 threads.
 TEST(Threads, CoupledBodiesAgreeBitForBit) {
   auto body_states = [](int threads) {

@@ -75,7 +75,7 @@ void expect_restart_is_exact(const Settings<Dim>& settings, int before, int afte
     const auto& body_b = restarted.bodies()[k].state;
     EXPECT_EQ(body_a.centre.x(), body_b.centre.x());
     EXPECT_EQ(body_a.centre.y(), body_b.centre.y());
-    EXPECT_EQ(body_a.angle, body_b.angle);
+    EXPECT_EQ(body_a.orientation, body_b.orientation);
     EXPECT_EQ(body_a.velocity.y(), body_b.velocity.y());
   }
   EXPECT_GT(original.time(), 0.0);

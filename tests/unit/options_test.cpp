@@ -134,7 +134,7 @@ TEST(Options, TheLoaderSetsEachKeysValue) {
   count(options::solid_side, "/walls/0/solid_side", polyline,
         [](const Settings<2>& s) { return s.walls.at(0).solid_on_right; });
   count(options::constraint, "/bodies/0/motion/constraint", coupled,
-        [](const Settings<2>& s) { return std::get<bodies::Coupled>(s.bodies.at(0).motion).constraint; });
+        [](const Settings<2>& s) { return std::get<bodies::Coupled<2>>(s.bodies.at(0).motion).constraint; });
   count(options::compression, "/output/compression", json::object(),
         [](const Settings<2>& s) { return s.output.compression; });
   EXPECT_EQ(cases, option_count()) << "an option without a loader case";

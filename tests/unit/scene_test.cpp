@@ -287,8 +287,15 @@ TEST(Scene3d, TwoDimensionalKeysAreRefusedWithAMessage) {
             "the object "
             "{\"polyline\":[[0,0],[1,0]]}");
   scene = minimal_scene_3d();
-  scene["bodies"] = json::parse(R"([{"name": "box"}])");
-  EXPECT_EQ(error_of_3d(scene), "test.json: /bodies: rigid bodies are 2D so far; a 3D scene cannot have them");
+  scene["bodies"] = json::parse(R"([{"name": "ball", "circle": {"center": [0.5, 0.5], "radius": 0.05}}])");
+  EXPECT_EQ(error_of_3d(scene),
+            "test.json: /bodies/0: expected exactly one of \"box\", \"sphere\" or \"cylinder\" (its axis along z), "
+            "found the object {\"circle\":{\"center\":[0.5,0.5],\"radius\":0.05},\"name\":\"ball\"}");
+  scene["bodies"] = json::parse(
+      R"([{"name": "ball", "sphere": {"center": [0.5, 0.5, 0.1], "radius": 0.05}, "motion": {"type": "rotation"}}])");
+  EXPECT_EQ(error_of_3d(scene),
+            "test.json: /bodies/0/motion/type: expected one of \"fixed\", \"velocity\", \"sinusoidal\", "
+            "\"coupled\", found the string \"rotation\"");
   scene = minimal_scene_3d();
   scene["output"]["pressure_probes"] = json::parse(R"({"points": [[0.5, 0.1, 0.1]]})");
   scene["output"]["free_surface"] = json::parse(R"({"gauges": [[0.5, 0.1]]})");

@@ -8,8 +8,8 @@
 #include <cstdio>
 
 #include "impulse/scene/load_scene.hpp"
-#include "validation_scene.hpp"
 #include "impulse/simulation.hpp"
+#include "validation_scene.hpp"
 
 using namespace impulse;
 
@@ -58,13 +58,13 @@ TEST(FloatingBodies, BoxesSettleToTheArchimedesDraft) {
         "%s box (%.0f kg/m^3), dp = %.4f m: mean draft over 2-3 s %.5f m, Archimedes %.5f m (%+.2f %%), "
         "angle %.2e rad, %zu fluid particles inside\n",
         sim.bodies()[b].name.c_str(), density[b], settings.particle_spacing, draft, expected,
-        100.0 * (draft / expected - 1.0), sim.bodies()[b].state.angle,
-        bodies::fluid_inside(sim.bodies()[b], settings.bodies[b].shape, sim.particles().position,
-                             sim.particles().kind));
+        100.0 * (draft / expected - 1.0), sim.bodies()[b].state.orientation,
+        bodies::fluid_inside<2>(sim.bodies()[b], settings.bodies[b].shape, sim.particles().position,
+                                sim.particles().kind));
     EXPECT_NEAR(draft / expected, 1.0, 0.05) << sim.bodies()[b].name;
-    EXPECT_EQ(
-        bodies::fluid_inside(sim.bodies()[b], settings.bodies[b].shape, sim.particles().position, sim.particles().kind),
-        0u);
+    EXPECT_EQ(bodies::fluid_inside<2>(sim.bodies()[b], settings.bodies[b].shape, sim.particles().position,
+                                      sim.particles().kind),
+              0u);
   }
   EXPECT_EQ(sim.removed_particles(), 0);
   EXPECT_EQ(sim.fluid_inside_walls(), 0u);
@@ -99,7 +99,7 @@ TEST(FloatingBodies, DenseCylinderSinksAndRestsOnTheBottom) {
       "dense cylinder, dp = %.3f m: centre at y = %.5f m (radius %.3f m), speed %.2e m/s, lowest body "
       "particle ever at y = %.5f m, %zu fluid particles inside the outline, %zu past the first particle row\n",
       dp, cylinder.state.centre.y(), radius, cylinder.state.velocity.norm(), lowest_body_particle,
-      bodies::fluid_inside(cylinder, settings.bodies[0].shape, sim.particles().position, sim.particles().kind),
+      bodies::fluid_inside<2>(cylinder, settings.bodies[0].shape, sim.particles().position, sim.particles().kind),
       sim.fluid_inside_bodies());
   // Resting on the floor (y = 0), one spacing above it (Bullet's contact surfaces lie dp/2 out).
   EXPECT_NEAR(cylinder.state.centre.y(), radius + dp, 0.1 * dp);
@@ -119,10 +119,10 @@ TEST(FloatingBodies, DenseCylinderSinksAndRestsOnTheBottom) {
 // dp = 0.0125 m (a coarser box, only a few spacings tall, is not resolved to 2 %).
 TEST(FloatingBodies, SubmergedFixedBoxFeelsArchimedesBuoyancy) {
   for (const char* boundary : {"dynamic", "extrapolated"}) {
-    const auto settings =
-        validation::load(IMPULSE_SOURCE_DIR "/scenes/still_water_2d.json",
-                   {"/particle_spacing=0.0125", "/time/end=0.6", std::string("/boundary_pressure=\"") + boundary + "\"",
-                    R"(/bodies=[{"name":"box","box":{"min":[0.4,0.15],"max":[0.6,0.3]},"motion":{"type":"fixed"}}])"});
+    const auto settings = validation::load(
+        IMPULSE_SOURCE_DIR "/scenes/still_water_2d.json",
+        {"/particle_spacing=0.0125", "/time/end=0.6", std::string("/boundary_pressure=\"") + boundary + "\"",
+         R"(/bodies=[{"name":"box","box":{"min":[0.4,0.15],"max":[0.6,0.3]},"motion":{"type":"fixed"}}])"});
     Simulation<2> sim(settings);
     double force_sum = 0.0;
     int samples = 0;
@@ -137,8 +137,8 @@ TEST(FloatingBodies, SubmergedFixedBoxFeelsArchimedesBuoyancy) {
         "submerged fixed box, %s boundary pressure, dp = 0.0125 m: mean vertical fluid force %.2f N/m, "
         "rho0 g V = %.2f N/m (%+.2f %%), %zu fluid particles inside\n",
         boundary, force, buoyancy, 100.0 * (force / buoyancy - 1.0),
-        bodies::fluid_inside(sim.bodies()[0], settings.bodies[0].shape, sim.particles().position,
-                             sim.particles().kind));
+        bodies::fluid_inside<2>(sim.bodies()[0], settings.bodies[0].shape, sim.particles().position,
+                                sim.particles().kind));
     EXPECT_NEAR(force / buoyancy, 1.0, 0.02) << boundary;
     EXPECT_EQ(sim.fluid_inside_walls(), 0u);
   }

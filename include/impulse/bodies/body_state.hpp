@@ -1,16 +1,44 @@
 #pragma once
-// The pose and velocity of a planar rigid body, and the rigid motion of its points.
+// The pose and velocity of a rigid body, and the rigid motion of its points. In 2D the body
+// turns in the x-y plane: its orientation is an angle and its spin a rate about z. In 3D the
+// orientation is a unit quaternion and the spin a vector (rad/s, world axes).
+#include <Eigen/Geometry>
 #include <cmath>
 
 #include "impulse/vector.hpp"
 
 namespace impulse::bodies {
 
+template <int Dim>
+using Orientation = std::conditional_t<Dim == 2, double, Eigen::Quaterniond>;  // rad ccw / unit quaternion
+
+// Angular velocity, torque and angular acceleration: about z in 2D, a vector in 3D. Also the
+// principal moments of inertia (2D: I_zz; 3D: about the body axes, the scene's at t = 0).
+template <int Dim>
+using Spin = std::conditional_t<Dim == 2, double, Vec<3>>;
+
+template <int Dim>
+Spin<Dim> zero_spin() {
+  if constexpr (Dim == 2)
+    return 0.0;
+  else
+    return Vec<3>::Zero();
+}
+
+template <int Dim>
+Orientation<Dim> unrotated() {
+  if constexpr (Dim == 2)
+    return 0.0;
+  else
+    return Eigen::Quaterniond::Identity();
+}
+
+template <int Dim>
 struct BodyState {
-  Vec<2> centre = Vec<2>::Zero();    // the shape's centroid (centre of mass), m
-  double angle = 0.0;                // rad, counter-clockwise from the shape as given
-  Vec<2> velocity = Vec<2>::Zero();  // of the centre, m/s
-  double angular_velocity = 0.0;     // rad/s, counter-clockwise
+  Vec<Dim> centre = Vec<Dim>::Zero();               // the shape's centroid (centre of mass), m
+  Orientation<Dim> orientation = unrotated<Dim>();  // from the shape as given
+  Vec<Dim> velocity = Vec<Dim>::Zero();             // of the centre, m/s
+  Spin<Dim> angular_velocity = zero_spin<Dim>();    // rad/s (2D: counter-clockwise)
 };
 
 inline Mat<2> rotation(double angle) {
@@ -18,16 +46,41 @@ inline Mat<2> rotation(double angle) {
   R << std::cos(angle), -std::sin(angle), std::sin(angle), std::cos(angle);
   return R;
 }
+inline Mat<3> rotation(const Eigen::Quaterniond& q) { return q.toRotationMatrix(); }
 
-// x = c + R(angle) x0, x0 an offset in the body frame.
-inline Vec<2> point_position(const BodyState& s, const Vec<2>& body_frame_offset) {
-  return s.centre + rotation(s.angle) * body_frame_offset;
+// omega x r: the velocity of a point at r from the centre of a body spinning at omega.
+inline Vec<2> spin_cross(double omega, const Vec<2>& r) { return omega * Vec<2>(-r.y(), r.x()); }
+inline Vec<3> spin_cross(const Vec<3>& omega, const Vec<3>& r) { return omega.cross(r); }
+
+// r x f: the moment of a force f applied at r from the centre.
+inline double moment(const Vec<2>& r, const Vec<2>& f) { return r.x() * f.y() - r.y() * f.x(); }
+inline Vec<3> moment(const Vec<3>& r, const Vec<3>& f) { return r.cross(f); }
+
+// The orientation after turning at omega for dt (3D: the rotation by |omega| dt about omega).
+inline double turned(double angle, double omega, double dt) { return angle + dt * omega; }
+inline Eigen::Quaterniond turned(const Eigen::Quaterniond& q, const Vec<3>& omega, double dt) {
+  const double rate = omega.norm();
+  if (rate == 0.0) return q;
+  return (Eigen::Quaterniond(Eigen::AngleAxisd(rate * dt, omega / rate)) * q).normalized();
+}
+
+// The angular acceleration a torque gives a body of these principal moments (body axes) at this
+// orientation: I^-1 tau, with I = R diag(moments) R^T (3D; in 2D it is tau / I_zz).
+inline Vec<3> angular_response(const Eigen::Quaterniond& q, const Vec<3>& moments, const Vec<3>& torque) {
+  const Mat<3> R = rotation(q);
+  return R * (R.transpose() * torque).cwiseQuotient(moments);
+}
+
+// x = c + R x0, x0 an offset in the body frame.
+template <int Dim>
+Vec<Dim> point_position(const BodyState<Dim>& s, const Vec<Dim>& body_frame_offset) {
+  return s.centre + rotation(s.orientation) * body_frame_offset;
 }
 
 // v = v_c + omega x (x - c).
-inline Vec<2> point_velocity(const BodyState& s, const Vec<2>& x) {
-  const Vec<2> r = x - s.centre;
-  return s.velocity + s.angular_velocity * Vec<2>(-r.y(), r.x());
+template <int Dim>
+Vec<Dim> point_velocity(const BodyState<Dim>& s, const Vec<Dim>& x) {
+  return s.velocity + spin_cross(s.angular_velocity, Vec<Dim>(x - s.centre));
 }
 
 }  // namespace impulse::bodies

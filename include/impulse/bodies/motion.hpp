@@ -13,23 +13,26 @@ namespace impulse::bodies {
 struct Fixed {};
 
 // Velocity given by formulas of t and the body's own state, integrated each step (midpoint
-// rule). Variables: t (s), x, y (centre, m), angle (rad), bottom, top (lowest and highest y
-// of the outline, m). E.g. the Scott Russell box, paper eq. (14). `stop_when`: the body stops
-// for good (becomes fixed) after the first step at whose end the formula is non-zero.
+// rule). Variables: t (s), x, y (, z) (centre, m), angle (rad, 2D), bottom, top (lowest and
+// highest y of the outline, m). E.g. the Scott Russell box, paper eq. (14). `stop_when`: the body
+// stops for good (becomes fixed) after the first step at whose end the formula is non-zero.
+// 3D laws translate the body only.
+template <int Dim>
 struct VelocityLaw {
-  std::array<scene::SharedExpression, 2> velocity;
-  scene::SharedExpression angular_velocity;  // none: no rotation
+  std::array<scene::SharedExpression, Dim> velocity;
+  scene::SharedExpression angular_velocity;  // none: no rotation (2D)
   scene::SharedExpression stop_when;         // none: never stops
 };
 
 // x(t) = x0 + A (sin(2 pi t / T + phase) - sin(phase)): a piston paddle.
+template <int Dim>
 struct SinusoidalTranslation {
-  Vec<2> amplitude = Vec<2>::Zero();
+  Vec<Dim> amplitude = Vec<Dim>::Zero();
   double period = 1.0;
   double phase = 0.0;
 };
 
-// Rotation at a constant rate about a fixed point.
+// Rotation at a constant rate about a fixed point (2D).
 struct RotationAbout {
   Vec<2> pivot = Vec<2>::Zero();
   double angular_velocity = 0.0;
@@ -37,34 +40,56 @@ struct RotationAbout {
 
 // A table of displacements (of the centre from where the shape puts it) and angles against
 // time, interpolated linearly; the velocity is that of the segment. Before the first time the
-// body sits at the first entry, after the last at the last one, at rest (stopped).
+// body sits at the first entry, after the last at the last one, at rest (stopped). 2D.
 struct TableMotion {
   std::vector<double> time;
   std::vector<Vec<2>> displacement;
   std::vector<double> angle;
 };
 
+// Along which directions a coupled body may move. 2D: vertical is y only, horizontal x only.
+// 3D: vertical is y only, horizontal the x-z plane.
 enum class Constraint { none, vertical, horizontal };
 
 // Two-way coupled: Bullet integrates the body under gravity, the fluid's force and contacts.
 // 2D convention: the body is 1 m deep, so its mass (kg) equals the mass per metre of depth.
+template <int Dim>
 struct Coupled {
-  double mass = 0.0;     // kg (per metre of depth)
-  double inertia = 0.0;  // kg m^2 (per metre of depth), about the centroid
+  double mass = 0.0;                     // kg (2D: per metre of depth)
+  Spin<Dim> inertia = zero_spin<Dim>();  // kg m^2 about the centroid (2D: I_zz per metre; 3D: principal)
   Constraint constraint = Constraint::none;
-  bool rotation = true;   // false: the angle stays fixed
+  bool rotation = true;   // false: the orientation stays fixed
   double friction = 0.5;  // Coulomb coefficient against walls (against bodies: the product)
-  Vec<2> velocity = Vec<2>::Zero();
-  double angular_velocity = 0.0;
+  Vec<Dim> velocity = Vec<Dim>::Zero();
+  Spin<Dim> angular_velocity = zero_spin<Dim>();
 
-  Vec<2> linear_factor() const {
-    return constraint == Constraint::vertical     ? Vec<2>(0.0, 1.0)
-           : constraint == Constraint::horizontal ? Vec<2>(1.0, 0.0)
-                                                  : Vec<2>(1.0, 1.0);
+  Vec<Dim> linear_factor() const {
+    Vec<Dim> free = Vec<Dim>::Ones();
+    if (constraint == Constraint::vertical)
+      free = Vec<Dim>::Unit(1);
+    else if (constraint == Constraint::horizontal)
+      free[1] = 0.0;
+    return free;
   }
-  double angular_factor() const { return rotation ? 1.0 : 0.0; }
+  Spin<Dim> angular_factor() const {
+    if constexpr (Dim == 2)
+      return rotation ? 1.0 : 0.0;
+    else
+      return rotation ? Vec<3>::Ones() : Vec<3>::Zero();
+  }
 };
 
-using Motion = std::variant<Fixed, VelocityLaw, SinusoidalTranslation, RotationAbout, TableMotion, Coupled>;
+template <int Dim>
+struct MotionOf;
+template <>
+struct MotionOf<2> {
+  using type = std::variant<Fixed, VelocityLaw<2>, SinusoidalTranslation<2>, RotationAbout, TableMotion, Coupled<2>>;
+};
+template <>
+struct MotionOf<3> {
+  using type = std::variant<Fixed, VelocityLaw<3>, SinusoidalTranslation<3>, Coupled<3>>;
+};
+template <int Dim>
+using Motion = typename MotionOf<Dim>::type;
 
 }  // namespace impulse::bodies

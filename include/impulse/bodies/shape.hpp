@@ -1,15 +1,22 @@
 #pragma once
-// The shape of a 2D rigid body (a box, a circle or a polygon), its mass properties, its
-// outline, and the boundary particles that represent it in the fluid.
+// The shape of a rigid body, its mass properties, its surface, and the boundary particles that
+// represent it in the fluid. 2D: a box, a circle or a polygon (src/bodies/shape.cpp). 3D: a box, a
+// sphere or a cylinder along z (src/bodies/solid.cpp).
+#include <array>
 #include <vector>
 
+#include "impulse/bodies/body_state.hpp"
 #include "impulse/vector.hpp"
 
 namespace impulse::bodies {
 
 using Point = Vec<2>;
 
-struct Shape {
+template <int Dim>
+struct Shape;
+
+template <>
+struct Shape<2> {
   enum class Type { box, circle, polygon };
   Type type = Type::box;
   Point min = Point::Zero(), max = Point::Zero();  // box
@@ -18,26 +25,56 @@ struct Shape {
   std::vector<Point> vertices;  // polygon, counter-clockwise
 };
 
-double area(const Shape& shape);  // m^2 (m^3 per metre of depth)
-Point centroid(const Shape& shape);
-// I_zz / m about the centroid, m^2 (uniform density): the moment of inertia per unit mass.
-double polar_moment_per_mass(const Shape& shape);
-bool contains(const Shape& shape, const Point& x);
+template <>
+struct Shape<3> {
+  enum class Type { box, sphere, cylinder };
+  Type type = Type::box;
+  Vec<3> min = Vec<3>::Zero(), max = Vec<3>::Zero();  // box
+  Vec<3> center = Vec<3>::Zero();                     // sphere, cylinder
+  double radius = 0.0;                                // sphere, cylinder
+  double length = 0.0;                                // cylinder, along z
+};
+
+// A closed surface of triangles, counter-clockwise seen from outside.
+struct SurfaceMesh {
+  std::vector<Vec<3>> vertices;
+  std::vector<std::array<int, 3>> triangles;
+};
+
+// m^Dim (2D: m^3 per metre of depth).
+double volume(const Shape<2>& shape);
+double volume(const Shape<3>& shape);
+Point centroid(const Shape<2>& shape);
+Vec<3> centroid(const Shape<3>& shape);
+// The principal moments of inertia about the centroid per unit mass, m^2 (uniform density):
+// I_zz / m in 2D, the moments about the x, y, z axes through the centroid in 3D.
+double inertia_per_mass(const Shape<2>& shape);
+Vec<3> inertia_per_mass(const Shape<3>& shape);
+bool contains(const Shape<2>& shape, const Point& x);
+bool contains(const Shape<3>& shape, const Vec<3>& x);
 // How far inside the shape x lies (distance to its surface), m; 0 or less outside.
-double depth_inside(const Shape& shape, const Point& x);
+double depth_inside(const Shape<2>& shape, const Point& x);
+double depth_inside(const Shape<3>& shape, const Vec<3>& x);
 // How far x lies from the shape's surface, inside or outside, m.
-double distance_to_surface(const Shape& shape, const Point& x);
-bool is_convex(const Shape& shape);
+double distance_to_surface(const Shape<2>& shape, const Point& x);
+double distance_to_surface(const Shape<3>& shape, const Vec<3>& x);
+bool is_convex(const Shape<2>& shape);
+inline bool is_convex(const Shape<3>&) { return true; }
 
 // The closed outline (counter-clockwise vertices; a circle as a polygon with about one
 // vertex per dp, at least 32).
-std::vector<Point> outline(const Shape& shape, double dp);
+std::vector<Point> outline(const Shape<2>& shape, double dp);
+// The surface as triangles, curved faces with about one vertex per dp (at least 24 around).
+SurfaceMesh surface(const Shape<3>& shape, double dp);
 
 // Dynamic boundary particles of the body: `layers` rows inside the surface, the first dp/2
 // in, so the fluid's first row (dp/2 outside) is dp away. Boxes use a lattice whose spacing
 // fits the sides (w / round(w/dp)); circles use rings at dp with about dp between particles;
 // polygons use rows parallel to each edge, spaced to fit it, thinned where rows of
-// neighbouring edges meet at a corner, with one more particle in each acute corner.
-std::vector<Point> body_points(const Shape& shape, int layers, double dp);
+// neighbouring edges meet at a corner, with one more particle in each acute corner. Spheres
+// use shells at dp with about dp between particles (Fibonacci points); cylinders rings at dp on
+// slices dp apart, the end slices filled.
+std::vector<Point> body_points(const Shape<2>& shape, int layers, double dp);
+std::vector<Vec<3>> body_points(const Shape<3>& shape, int layers, double dp);
 
 }  // namespace impulse::bodies

@@ -27,7 +27,7 @@ class BodyPressureCsv {
   BodyPressureCsv(const std::string& path, const BodyLoadsOutput& loads, double reference_density,
                   std::optional<double> resume_at = {});
   // `pressure`: the particles' pressure, indexed as the sampler's ParticleSet.
-  void write(double time, const bodies::Body& body, const diagnostics::FluidSampler<2>& sampler,
+  void write(double time, const bodies::Body<2>& body, const diagnostics::FluidSampler<2>& sampler,
              std::span<const double> pressure);
 
  private:

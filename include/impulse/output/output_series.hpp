@@ -50,7 +50,7 @@ template <int Dim>
 class OutputSeries {
  public:
   // `resume_at`: the time of the checkpoint a run restarts from; none for a new run.
-  OutputSeries(const std::string& directory, const Settings<Dim>& scene, const std::vector<bodies::Body>& bodies,
+  OutputSeries(const std::string& directory, const Settings<Dim>& scene, const std::vector<bodies::Body<Dim>>& bodies,
                std::optional<double> resume_at);
 
   // Does the scene ask for measurements at their own times?
@@ -70,7 +70,7 @@ class OutputSeries {
   void write_vorticity_grid(double time, const diagnostics::FluidSampler<2>& sampler, std::span<const double> omega);
 
   struct BodySeries {
-    BodyCsv csv;
+    BodyCsv<Dim> csv;
     PvdCollection particles;
     PvdCollection outline;
     std::unique_ptr<BodyPressureCsv> pressure;  // with sensors

@@ -2,6 +2,7 @@
 // ParaView output: one VTK XML PolyData file (.vtp, binary appended, compressed) per
 // output time and particle kind, with one vertex cell per point so ParaView draws the points
 // on Apply, and a .pvd collection per kind that opens the whole run as a time series.
+#include <array>
 #include <cstdint>
 #include <limits>
 #include <optional>
@@ -34,9 +35,12 @@ extern template void write_particles_vtp<2>(const std::string&, const ParticleSe
 extern template void write_particles_vtp<3>(const std::string&, const ParticleSet<3>&, Kind, const OutputSettings<3>&,
                                             std::span<const double>, IdRange, std::size_t);
 
-// A closed outline (a body's surface) as one polyline cell.
+// A closed outline (a 2D body's surface) as one polyline cell.
 void write_outline_vtp(const std::string& path, std::span<const Vec<2>> outline,
                        Compression compression = Compression::lz4);
+// A closed surface (a 3D body's) as triangle cells over its vertices.
+void write_surface_vtp(const std::string& path, std::span<const Vec<3>> vertices,
+                       std::span<const std::array<int, 3>> triangles, Compression compression = Compression::lz4);
 
 // Fields on a regular grid of nodes x = origin + (i, j) spacing, i < nodes_x, j < nodes_y, as VTK
 // image data (.vti, point data, node (i, j) at index i + nodes_x j), one layer in z.

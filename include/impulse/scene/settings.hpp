@@ -164,7 +164,7 @@ struct Settings {
   double end_time = 0.0;  // s
   std::vector<FluidRegion<Dim>> fluid;
   std::vector<WallSpec<Dim>> walls;
-  std::vector<bodies::BodySpec> bodies;  // rigid bodies (2D)
+  std::vector<bodies::BodySpec<Dim>> bodies;  // rigid bodies
   OutputSettings<Dim> output;
   double particle_shifting = 0.0;       // A of D = A h U_max dt; 0: off
   double density_band = 0.1;            // stop when |rho/rho0 - 1| exceeds this (fluid)

@@ -17,8 +17,8 @@ namespace impulse::setup {
 template <int Dim>
 struct InitialState {
   ParticleSet<Dim> particles;
-  std::vector<bodies::Body> bodies;
-  std::unique_ptr<bodies::BulletWorld> bullet;  // only when a body is coupled
+  std::vector<bodies::Body<Dim>> bodies;
+  std::unique_ptr<bodies::BulletWorld<Dim>> bullet;  // only when a body is coupled
 };
 
 template <int Dim>

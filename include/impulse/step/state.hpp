@@ -36,8 +36,8 @@ struct State {
   NeighbourList<Dim> neighbours;
   Snapshot<Dim> step_start;
   Scratch<Dim> scratch;
-  std::vector<bodies::Body> bodies;             // in scene order
-  std::unique_ptr<bodies::BulletWorld> bullet;  // only when a body is coupled
+  std::vector<bodies::Body<Dim>> bodies;             // in scene order
+  std::unique_ptr<bodies::BulletWorld<Dim>> bullet;  // only when a body is coupled
 
   double time = 0.0;     // s
   double dt = 0.0;       // s, the step being taken
