@@ -69,9 +69,11 @@ impulse_test(poiseuille_test validation validation/poiseuille_test.cpp)
 
 impulse_test(bullet_world_test unit bodies/bullet_world_test.cpp)
 impulse_test(shape_test unit bodies/shape_test.cpp)
+impulse_test(solid_test unit bodies/solid_test.cpp)
 impulse_test(coupling_test unit bodies/coupling_test.cpp)
 impulse_test(motion_test unit bodies/motion_test.cpp)
 impulse_test(floating_bodies_test validation validation/floating_bodies_test.cpp)
+impulse_test(floating_bodies_3d_test validation validation/floating_bodies_3d_test.cpp)
 impulse_test(fluid_sampler_test unit diagnostics/fluid_sampler_test.cpp)
 impulse_test(impulsive_waves_test validation validation/impulsive_waves_test.cpp)
 

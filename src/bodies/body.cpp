@@ -41,7 +41,7 @@ BodyState<Dim> law_rates(const Body<Dim>& body, const VelocityLaw<Dim>& law, con
 template <int Dim>
 BodyState<Dim> at_rest(BodyState<Dim> s) {
   s.velocity.setZero();
-  s.angular_velocity = zero_spin<Dim>();
+  s.angular_velocity = zero_axial<Dim>();
   return s;
 }
 
@@ -146,7 +146,7 @@ BodyState<Dim> prescribed_state(const Body<Dim>& body, double t0, double dt) {
                           BodyState<Dim> s = body.initial;
                           s.centre += law.amplitude * (std::sin(omega * t + law.phase) - std::sin(law.phase));
                           s.velocity = law.amplitude * omega * std::cos(omega * t + law.phase);
-                          s.angular_velocity = zero_spin<Dim>();
+                          s.angular_velocity = zero_axial<Dim>();
                           return s;
                         },
                         [&](const RotationAbout& law) {
@@ -247,14 +247,14 @@ void sum_fluid_loads(std::span<const std::int64_t> id, std::span<const Kind> kin
                      std::span<Body<Dim>> bodies) {
   for (auto& body : bodies) {
     body.fluid_force.setZero();
-    body.fluid_torque = zero_spin<Dim>();
+    body.fluid_torque = zero_axial<Dim>();
   }
   for (std::size_t i = 0; i < id.size(); ++i) {
     if (kind[i] != Kind::body) continue;
     Body<Dim>& body = bodies[body_of(std::span<const Body<Dim>>(bodies), id[i])];
     const Vec<Dim> f = mass[i] * acceleration[i];
     body.fluid_force += f;
-    body.fluid_torque += moment(Vec<Dim>(position[i] - body.state.centre), f);
+    body.fluid_torque += cross<Dim>(position[i] - body.state.centre, f);
   }
 }
 

@@ -195,8 +195,8 @@ std::vector<Vec<3>> body_points(const Shape3& s, int layers, double dp) {
       const double golden_angle = pi * (3.0 - std::sqrt(5.0));
       for (int k = 0; k < layers; ++k) {
         const double r = s.radius - (k + 0.5) * dp;
-        if (r < 0.25 * dp) {
-          if (r > -0.5 * dp) points.push_back(s.center);  // the last shell has shrunk to the centre
+        if (r < 0.5 * dp) {  // too small for a shell: the centre, unless the last shell is close to it
+          if (r > -0.25 * dp) points.push_back(s.center);
           break;
         }
         const int n = std::max(4, static_cast<int>(std::round(4.0 * pi * r * r / (dp * dp))));
@@ -215,8 +215,8 @@ std::vector<Vec<3>> body_points(const Shape3& s, int layers, double dp) {
         const bool end_slice = std::min(j, slices - 1 - j) < layers;  // filled: part of an end cap
         for (int k = 0; end_slice || k < layers; ++k) {
           const double r = s.radius - (k + 0.5) * dp;
-          if (r < 0.25 * dp) {
-            if (r > -0.5 * dp) points.push_back(s.center + Vec<3>(0.0, 0.0, z));
+          if (r < 0.5 * dp) {  // as for spheres
+            if (r > -0.25 * dp) points.push_back(s.center + Vec<3>(0.0, 0.0, z));
             break;
           }
           const int n = points_around(r, dp, 3);

@@ -12,7 +12,6 @@
 
 #include "impulse/errors.hpp"
 #include "impulse/run.hpp"
-#include "impulse/scene/lattice.hpp"
 #include "impulse/scene/load_scene.hpp"
 #include "impulse/scene/options.hpp"
 #include "impulse/simulation.hpp"
@@ -50,9 +49,14 @@ void print_check(const impulse::Simulation<Dim>& sim) {
     const std::string motion =
         coupled ? "coupled, mass " + std::to_string(coupled->mass) + (Dim == 2 ? " kg per m of depth" : " kg")
                 : "prescribed";
-    std::printf("body         %s: %lld particles, centroid %s m, %s\n", body.name.c_str(),
-                static_cast<long long>(body.end_id - body.first_id),
-                impulse::scene::coordinates(body.initial.centre).c_str(), motion.c_str());
+    std::string centroid;
+    for (int d = 0; d < Dim; ++d) {
+      char value[32];
+      std::snprintf(value, sizeof value, "%s%.6g", d ? ", " : "", body.initial.centre[d]);
+      centroid += value;
+    }
+    std::printf("body         %s: %lld particles, centroid (%s) m, %s\n", body.name.c_str(),
+                static_cast<long long>(body.end_id - body.first_id), centroid.c_str(), motion.c_str());
   }
   std::printf("dp           %.6g m, h = %.6g m (h/dp = %.3g), kernel support %.6g m\n", s.particle_spacing,
               s.smoothing_length(), s.smoothing_length_ratio, sim.neighbours().support_radius());

@@ -23,7 +23,7 @@ Conservation<Dim> measure_fluid(const ParticleSet<Dim>& p, const std::type_ident
     c.kinetic_energy += 0.5 * m * v.squaredNorm();
     c.potential_energy -= m * gravity.dot(x);
     c.momentum += m * v;
-    c.angular_momentum += m * moment<Dim>(x, v);
+    c.angular_momentum += m * cross<Dim>(x, v);
     c.max_speed = std::max(c.max_speed, v.norm());
     c.max_density_deviation = std::max(c.max_density_deviation, std::abs(p.density[i] / rho0 - 1.0));
     c.centre_of_mass += m * x;
@@ -31,7 +31,7 @@ Conservation<Dim> measure_fluid(const ParticleSet<Dim>& p, const std::type_ident
   }
   if (total_mass > 0.0) c.centre_of_mass /= total_mass;
   // L about the centre of mass: L_origin - x_c x P (P the total momentum).
-  c.angular_momentum_about_centre = c.angular_momentum - moment<Dim>(c.centre_of_mass, c.momentum);
+  c.angular_momentum_about_centre = c.angular_momentum - cross<Dim>(c.centre_of_mass, c.momentum);
   return c;
 }
 

@@ -120,3 +120,79 @@ TEST(BulletWorld, BodiesCollideAndKeepMomentum) {
   EXPECT_NEAR(world.state(b).velocity.x(), 2.0 / 3.0, 0.05 * 2.0 / 3.0);
   EXPECT_GT(closest, 0.05 + 0.05 + 2.0 * offset - 2e-3);  // surfaces (offset out) never overlapped by more than 2 mm
 }
+
+namespace {
+
+Shape<3> sphere(double radius) {
+  Shape<3> s;
+  s.type = Shape<3>::Type::sphere;
+  s.radius = radius;
+  return s;
+}
+
+Coupled<3> properties_3d(double mass, const Vec<3>& inertia) {
+  Coupled<3> c;
+  c.mass = mass;
+  c.inertia = inertia;
+  return c;
+}
+
+}  // namespace
+
+// 3D: free fall along -y by semi-implicit Euler exactly, as in 2D; x and z untouched.
+TEST(BulletWorld3d, FreeFallMatchesSemiImplicitEulerExactly) {
+  const double g = 9.81, dt = 1e-3;
+  const int N = 500;
+  BulletWorld<3> world(Vec<3>(0.0, -g, 0.0), 1e-3);
+  BodyState<3> start;
+  start.centre = Vec<3>(0.2, 10.0, -0.3);
+  const int body = world.add_body(sphere(0.05), start, properties_3d(1.0, Vec<3>::Constant(1e-3)));
+  for (int n = 0; n < N; ++n) world.step(dt);
+  const double t = N * dt;
+  EXPECT_NEAR((10.0 - world.state(body).centre.y()) / (0.5 * g * t * t * (1.0 + 1.0 / N)), 1.0, 1e-9);
+  EXPECT_EQ(world.state(body).centre.x(), 0.2);
+  EXPECT_EQ(world.state(body).centre.z(), -0.3);
+}
+
+// A constant torque about y on a body with principal moments (Ix, Iy, Iz): omega = tau t / Iy
+// (semi-implicit Euler is exact for a constant rate), and the orientation the rotation by the
+// angle Bullet integrated, sum_n omega_n dt = tau dt^2 N (N + 1) / (2 Iy), about y.
+TEST(BulletWorld3d, TorqueAboutAPrincipalAxisSpinsItUp) {
+  const double dt = 1e-3, tau = 0.02;
+  const Vec<3> inertia(0.01, 0.004, 0.02);
+  const int N = 400;
+  BulletWorld<3> world(Vec<3>::Zero(), 1e-3);
+  Shape<3> brick;
+  brick.min = Vec<3>(-0.1, -0.05, -0.2);
+  brick.max = -brick.min;
+  const int body = world.add_body(brick, BodyState<3>{}, properties_3d(1.0, inertia));
+  for (int n = 0; n < N; ++n) {
+    world.apply_load(body, Vec<3>::Zero(), Vec<3>(0.0, tau, 0.0));
+    world.step(dt);
+  }
+  const BodyState<3> s = world.state(body);
+  EXPECT_NEAR(s.angular_velocity.y(), tau * N * dt / inertia.y(), 1e-9);
+  EXPECT_NEAR(s.angular_velocity.x(), 0.0, 1e-12);
+  EXPECT_NEAR(s.angular_velocity.z(), 0.0, 1e-12);
+  const Eigen::AngleAxisd turned(s.orientation);
+  const double expected = tau * dt * dt * N * (N + 1) / (2.0 * inertia.y());
+  EXPECT_NEAR(turned.angle(), expected, 1e-6 * expected);
+  EXPECT_NEAR(std::abs(turned.axis().y()), 1.0, 1e-9);
+}
+
+// A dense sphere dropped into a 3D tank comes to rest on its floor, its contact surface (the
+// offset) on the floor's.
+TEST(BulletWorld3d, SphereRestsOnTankFloor) {
+  const double offset = 0.005;
+  BulletWorld<3> world(Vec<3>(0.0, -9.81, 0.0), 1e-3, offset);
+  for (const auto& slab : tank_slabs<3>(Vec<3>::Zero(), Vec<3>(1.0, 1.0, 0.5), 0.1))
+    world.add_static_box(slab.centre, slab.angle, slab.half_size);
+  BodyState<3> start;
+  start.centre = Vec<3>(0.5, 0.3, 0.25);
+  const int body = world.add_body(sphere(0.05), start, properties_3d(1.0, Vec<3>::Constant(1e-3)));
+  EXPECT_EQ(world.deepest_overlap(body), 0.0);
+  for (int n = 0; n < 2000; ++n) world.step(1e-3);
+  EXPECT_NEAR(world.state(body).centre.y(), 0.05 + 2.0 * offset, 1e-3);
+  EXPECT_NEAR(world.state(body).centre.x(), 0.5, 1e-9);
+  EXPECT_NEAR(world.state(body).velocity.norm(), 0.0, 1e-3);
+}

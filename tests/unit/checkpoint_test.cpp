@@ -73,10 +73,14 @@ void expect_restart_is_exact(const Settings<Dim>& settings, int before, int afte
   for (std::size_t k = 0; k < original.bodies().size(); ++k) {
     const auto& body_a = original.bodies()[k].state;
     const auto& body_b = restarted.bodies()[k].state;
-    EXPECT_EQ(body_a.centre.x(), body_b.centre.x());
-    EXPECT_EQ(body_a.centre.y(), body_b.centre.y());
-    EXPECT_EQ(body_a.orientation, body_b.orientation);
-    EXPECT_EQ(body_a.velocity.y(), body_b.velocity.y());
+    EXPECT_TRUE(body_a.centre == body_b.centre);
+    EXPECT_TRUE(body_a.velocity == body_b.velocity);
+    if constexpr (Dim == 2) {
+      EXPECT_EQ(body_a.orientation, body_b.orientation);
+    } else {
+      EXPECT_TRUE(body_a.orientation.coeffs() == body_b.orientation.coeffs());
+      EXPECT_TRUE(body_a.angular_velocity == body_b.angular_velocity);
+    }
   }
   EXPECT_GT(original.time(), 0.0);
   omp_set_num_threads(omp_get_num_procs());
@@ -130,6 +134,27 @@ TEST(Checkpoint, ThreeDimensionalPeriodicSceneContinuesBitForBit) {
   })"),
                                        "restart_3d.json");
   expect_restart_is_exact(settings, 20, 25);
+}
+
+// A 3D coupled cube, spinning about a tilted axis as it falls towards the water: its quaternion
+// and Bullet's raw state come back exactly.
+TEST(Checkpoint, ThreeDimensionalCoupledBodyContinuesBitForBit) {
+  const auto settings = parse_scene<3>(nlohmann::json::parse(R"({
+    "name": "restart_body_3d", "dimension": 3,
+    "domain": { "min": [0, 0, 0], "max": [0.4, 0.4, 0.2] },
+    "particle_spacing": 0.02,
+    "kernel": "wendland_c2", "smoothing_length_ratio": 1.4142,
+    "fluid_properties": { "sound_speed": 15 },
+    "gravity": [0, -9.81, 0],
+    "time": { "integrator": "predictor_corrector", "end": 1 },
+    "fluid": [ { "box": { "min": [0, 0, 0], "max": [0.4, 0.1, 0.2] } } ],
+    "walls": [ { "tank": { "min": [0, 0, 0], "max": [0.4, 0.4, 0.2] } } ],
+    "bodies": [ { "name": "cube", "box": { "min": [0.14, 0.2, 0.04], "max": [0.26, 0.32, 0.16] },
+                  "motion": { "type": "coupled", "density": 700, "angular_velocity": [1, 2, -3] } } ],
+    "output": { "directory": "unused", "interval": 1 }
+  })"),
+                                       "restart_body_3d.json");
+  expect_restart_is_exact(settings, 15, 20);
 }
 
 TEST(Checkpoint, AnotherFormatVersionIsRefusedByName) {

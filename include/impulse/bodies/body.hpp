@@ -35,13 +35,13 @@ struct Body {
   // The surface in the body frame: 2D the outline's vertices, 3D a mesh's with its triangles.
   std::vector<Vec<Dim>> outline_offsets;
   std::vector<std::array<int, 3>> outline_triangles;
-  double round_radius = 0.0;                  // circles and spheres: their extent is exact, not the outline's
-  Vec<Dim> fluid_force = Vec<Dim>::Zero();    // N (2D: per metre of depth)
-  Spin<Dim> fluid_torque = zero_spin<Dim>();  // N m about the centre (2D: per metre of depth)
+  double round_radius = 0.0;                   // circles and spheres: their extent is exact, not the outline's
+  Vec<Dim> fluid_force = Vec<Dim>::Zero();     // N (2D: per metre of depth)
+  Spin<Dim> fluid_torque = zero_axial<Dim>();  // N m about the centre (2D: per metre of depth)
   // The last step's mean accelerations, (v^{n+1} - v^n) / dt: what extrapolated boundary
   // pressure uses as the body's acceleration at the coming rate evaluations.
-  Vec<Dim> acceleration = Vec<Dim>::Zero();           // of the centre, m/s^2
-  Spin<Dim> angular_acceleration = zero_spin<Dim>();  // rad/s^2
+  Vec<Dim> acceleration = Vec<Dim>::Zero();            // of the centre, m/s^2
+  Spin<Dim> angular_acceleration = zero_axial<Dim>();  // rad/s^2
   bool stopped = false;
   int bullet_index = -1;  // coupled bodies only
 

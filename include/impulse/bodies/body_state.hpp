@@ -15,15 +15,7 @@ using Orientation = std::conditional_t<Dim == 2, double, Eigen::Quaterniond>;  /
 // Angular velocity, torque and angular acceleration: about z in 2D, a vector in 3D. Also the
 // principal moments of inertia (2D: I_zz; 3D: about the body axes, the scene's at t = 0).
 template <int Dim>
-using Spin = std::conditional_t<Dim == 2, double, Vec<3>>;
-
-template <int Dim>
-Spin<Dim> zero_spin() {
-  if constexpr (Dim == 2)
-    return 0.0;
-  else
-    return Vec<3>::Zero();
-}
+using Spin = Axial<Dim>;
 
 template <int Dim>
 Orientation<Dim> unrotated() {
@@ -38,7 +30,7 @@ struct BodyState {
   Vec<Dim> centre = Vec<Dim>::Zero();               // the shape's centroid (centre of mass), m
   Orientation<Dim> orientation = unrotated<Dim>();  // from the shape as given
   Vec<Dim> velocity = Vec<Dim>::Zero();             // of the centre, m/s
-  Spin<Dim> angular_velocity = zero_spin<Dim>();    // rad/s (2D: counter-clockwise)
+  Spin<Dim> angular_velocity = zero_axial<Dim>();   // rad/s (2D: counter-clockwise)
 };
 
 inline Mat<2> rotation(double angle) {
@@ -51,10 +43,6 @@ inline Mat<3> rotation(const Eigen::Quaterniond& q) { return q.toRotationMatrix(
 // omega x r: the velocity of a point at r from the centre of a body spinning at omega.
 inline Vec<2> spin_cross(double omega, const Vec<2>& r) { return omega * Vec<2>(-r.y(), r.x()); }
 inline Vec<3> spin_cross(const Vec<3>& omega, const Vec<3>& r) { return omega.cross(r); }
-
-// r x f: the moment of a force f applied at r from the centre.
-inline double moment(const Vec<2>& r, const Vec<2>& f) { return r.x() * f.y() - r.y() * f.x(); }
-inline Vec<3> moment(const Vec<3>& r, const Vec<3>& f) { return r.cross(f); }
 
 // The orientation after turning at omega for dt (3D: the rotation by |omega| dt about omega).
 inline double turned(double angle, double omega, double dt) { return angle + dt * omega; }

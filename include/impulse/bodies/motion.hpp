@@ -55,13 +55,13 @@ enum class Constraint { none, vertical, horizontal };
 // 2D convention: the body is 1 m deep, so its mass (kg) equals the mass per metre of depth.
 template <int Dim>
 struct Coupled {
-  double mass = 0.0;                     // kg (2D: per metre of depth)
-  Spin<Dim> inertia = zero_spin<Dim>();  // kg m^2 about the centroid (2D: I_zz per metre; 3D: principal)
+  double mass = 0.0;                      // kg (2D: per metre of depth)
+  Spin<Dim> inertia = zero_axial<Dim>();  // kg m^2 about the centroid (2D: I_zz per metre; 3D: principal)
   Constraint constraint = Constraint::none;
   bool rotation = true;   // false: the orientation stays fixed
   double friction = 0.5;  // Coulomb coefficient against walls (against bodies: the product)
   Vec<Dim> velocity = Vec<Dim>::Zero();
-  Spin<Dim> angular_velocity = zero_spin<Dim>();
+  Spin<Dim> angular_velocity = zero_axial<Dim>();
 
   Vec<Dim> linear_factor() const {
     Vec<Dim> free = Vec<Dim>::Ones();

@@ -11,34 +11,17 @@ namespace impulse::diagnostics {
 
 // Angular momentum: its z component in 2D, the vector in 3D.
 template <int Dim>
-using AngularMomentum = std::conditional_t<Dim == 2, double, Vec<3>>;
-
-template <int Dim>
-AngularMomentum<Dim> no_angular_momentum() {
-  if constexpr (Dim == 2)
-    return 0.0;
-  else
-    return Vec<3>::Zero();
-}
-
-// x cross v: the moment of v about the origin.
-template <int Dim>
-AngularMomentum<Dim> moment(const Vec<Dim>& x, const Vec<Dim>& v) {
-  if constexpr (Dim == 2)
-    return x.x() * v.y() - x.y() * v.x();
-  else
-    return Vec<3>(x.y() * v.z() - x.z() * v.y(), x.z() * v.x() - x.x() * v.z(), x.x() * v.y() - x.y() * v.x());
-}
+using AngularMomentum = Axial<Dim>;
 
 template <int Dim>
 struct Conservation {
   std::size_t fluid_particles = 0;
-  double kinetic_energy = 0.0;                                         // J (J/m in 2D)
-  double potential_energy = 0.0;                                       // J, -sum m g.x (zero at the origin)
-  Vec<Dim> momentum = Vec<Dim>::Zero();                                // kg m/s
-  AngularMomentum<Dim> angular_momentum = no_angular_momentum<Dim>();  // kg m^2/s, about the origin
+  double kinetic_energy = 0.0;                                // J (J/m in 2D)
+  double potential_energy = 0.0;                              // J, -sum m g.x (zero at the origin)
+  Vec<Dim> momentum = Vec<Dim>::Zero();                       // kg m/s
+  AngularMomentum<Dim> angular_momentum = zero_axial<Dim>();  // kg m^2/s, about the origin
   // kg m^2/s, about the fluid's centre of mass
-  AngularMomentum<Dim> angular_momentum_about_centre = no_angular_momentum<Dim>();
+  AngularMomentum<Dim> angular_momentum_about_centre = zero_axial<Dim>();
   Vec<Dim> centre_of_mass = Vec<Dim>::Zero();  // m
   double max_speed = 0.0;                      // m/s
   double max_density_deviation = 0.0;          // max |rho/rho0 - 1|

@@ -1,0 +1,137 @@
+// 3D body shapes (src/bodies/solid.cpp): mass properties against closed forms and a brute-force
+// lattice sum, surface meshes closed and facing out (their volume by the divergence theorem),
+// boundary particles in their layers without crowding.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <map>
+
+#include "impulse/bodies/shape.hpp"
+
+using namespace impulse;
+using namespace impulse::bodies;
+
+namespace {
+
+Shape<3> box() {
+  Shape<3> s;
+  s.type = Shape<3>::Type::box;
+  s.min = Vec<3>(0.1, 0.2, 0.3);
+  s.max = Vec<3>(0.3, 0.5, 0.7);
+  return s;
+}
+
+Shape<3> round(Shape<3>::Type type) {
+  Shape<3> s;
+  s.type = type;
+  s.center = Vec<3>(0.5, 0.4, 0.3);
+  s.radius = 0.1;
+  s.length = 0.25;
+  return s;
+}
+
+// Volume and principal moments per mass by summing the cells of an n^3 lattice over the
+// bounding box whose centres lie inside.
+std::pair<double, Vec<3>> lattice_sums(const Shape<3>& s, const Vec<3>& lo, const Vec<3>& hi, int n) {
+  const Vec<3> h = (hi - lo) / n, c = centroid(s);
+  double volume = 0.0;
+  Vec<3> second = Vec<3>::Zero();  // integrals of x^2, y^2, z^2 about the centroid
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j)
+      for (int k = 0; k < n; ++k) {
+        const Vec<3> x = lo + Vec<3>(i + 0.5, j + 0.5, k + 0.5).cwiseProduct(h);
+        if (!contains(s, x)) continue;
+        volume += 1.0;
+        second += (x - c).cwiseAbs2();
+      }
+  second /= volume;
+  volume *= h.prod();
+  return {volume, Vec<3>(second.y() + second.z(), second.x() + second.z(), second.x() + second.y())};
+}
+
+// The volume a closed mesh encloses, sum of (a . (b x c)) / 6: positive when it faces out.
+double enclosed_volume(const SurfaceMesh& mesh) {
+  double v = 0.0;
+  for (const auto& t : mesh.triangles)
+    v += mesh.vertices[t[0]].dot(mesh.vertices[t[1]].cross(mesh.vertices[t[2]])) / 6.0;
+  return v;
+}
+
+double smallest_distance(const std::vector<Vec<3>>& points) {
+  double d = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < points.size(); ++i)
+    for (std::size_t j = i + 1; j < points.size(); ++j) d = std::min(d, (points[i] - points[j]).norm());
+  return d;
+}
+
+}  // namespace
+
+TEST(Solid, MassPropertiesMatchClosedFormsAndALatticeSum) {
+  const Shape<3> b = box(), sphere = round(Shape<3>::Type::sphere), cylinder = round(Shape<3>::Type::cylinder);
+  EXPECT_NEAR(volume(b), 0.2 * 0.3 * 0.4, 1e-15);
+  EXPECT_NEAR(volume(sphere), 4.0 / 3.0 * pi * 1e-3, 1e-15);
+  EXPECT_NEAR(volume(cylinder), pi * 0.01 * 0.25, 1e-15);
+  EXPECT_TRUE(inertia_per_mass(b).isApprox(Vec<3>(0.09 + 0.16, 0.04 + 0.16, 0.04 + 0.09) / 12.0, 1e-14));
+  EXPECT_TRUE(inertia_per_mass(sphere).isApprox(Vec<3>::Constant(0.4 * 0.01), 1e-14));
+  // A lattice of 120^3 cells: the sums converge at second order in the cell size for smooth
+  // shapes; 0.5 % is well above that error (about (1/120)^2 relative, plus the staircase surface).
+  for (const Shape<3>* s : {&sphere, &cylinder}) {
+    const Vec<3> half(s->radius, s->radius, s->type == Shape<3>::Type::sphere ? s->radius : 0.5 * s->length);
+    const auto [v, moments] = lattice_sums(*s, s->center - half, s->center + half, 120);
+    EXPECT_NEAR(v / volume(*s), 1.0, 5e-3);
+    for (int d = 0; d < 3; ++d) EXPECT_NEAR(moments[d] / inertia_per_mass(*s)[d], 1.0, 5e-3) << d;
+  }
+}
+
+TEST(Solid, SurfacesAreClosedAndFaceOutward) {
+  const double dp = 0.01;
+  for (const Shape<3>& s : {box(), round(Shape<3>::Type::sphere), round(Shape<3>::Type::cylinder)}) {
+    const SurfaceMesh mesh = surface(s, dp);
+    // Closed: every edge is shared by exactly two triangles, once in each direction.
+    std::map<std::pair<int, int>, int> edges;
+    for (const auto& t : mesh.triangles)
+      for (int k = 0; k < 3; ++k) ++edges[{t[k], t[(k + 1) % 3]}];
+    for (const auto& [edge, count] : edges) {
+      EXPECT_EQ(count, 1);
+      EXPECT_EQ(edges.count({edge.second, edge.first}), 1u);
+    }
+    // An inscribed polyhedron: its volume a little below the shape's (the box's exactly), and
+    // every triangle facing away from the centroid.
+    const double v = enclosed_volume(mesh);
+    EXPECT_LE(v, volume(s) * (1.0 + 1e-12));
+    EXPECT_GT(v, volume(s) * 0.97);
+    for (const auto& t : mesh.triangles) {
+      const Vec<3>& a = mesh.vertices[t[0]];
+      EXPECT_GT((mesh.vertices[t[1]] - a).cross(mesh.vertices[t[2]] - a).dot(a - centroid(s)), 0.0);
+    }
+    for (const auto& x : mesh.vertices) EXPECT_LT(distance_to_surface(s, x), 1e-12);
+  }
+}
+
+TEST(Solid, BoundaryParticlesFillTheirLayersWithoutCrowding) {
+  const double dp = 0.01;
+  const int layers = 3;
+  for (const Shape<3>& s : {box(), round(Shape<3>::Type::sphere), round(Shape<3>::Type::cylinder)}) {
+    const auto points = body_points(s, layers, dp);
+    for (const auto& x : points) {
+      ASSERT_TRUE(contains(s, x));
+      const double depth = depth_inside(s, x);
+      EXPECT_GT(depth, 0.45 * dp);  // the first row dp/2 in (a box's lattice fits its sides, so a little off)
+      EXPECT_LT(depth, layers * dp);
+    }
+    EXPECT_GT(smallest_distance(points), 0.7 * dp) << static_cast<int>(s.type);
+    // Covered: no point of the surface further than dp from a boundary particle.
+    for (const auto& y : surface(s, 0.5 * dp).vertices) {
+      double nearest = std::numeric_limits<double>::infinity();
+      for (const auto& x : points) nearest = std::min(nearest, (x - y).norm());
+      EXPECT_LT(nearest, dp) << static_cast<int>(s.type);
+    }
+  }
+  // The sphere's outer shell: about one particle per dp^2 of its area.
+  const Shape<3> sphere = round(Shape<3>::Type::sphere);
+  const double r = sphere.radius - 0.5 * dp;
+  std::size_t outer = 0;
+  for (const auto& x : body_points(sphere, layers, dp)) outer += std::abs((x - sphere.center).norm() - r) < 1e-12;
+  EXPECT_EQ(outer, static_cast<std::size_t>(std::round(4.0 * pi * r * r / (dp * dp))));
+}
