@@ -127,7 +127,7 @@ void OutputSeries<Dim>::measure(Simulation<Dim>& sim) {
   const diagnostics::FluidSampler<Dim> sampler(sim.particles(), sim.settings().smoothing_kernel());
   if (profile) surface_->write_profile(t, sampler);
   if (gauge) surface_->write_gauges(t, sampler);
-  if constexpr (Dim == 2)  // the vorticity grid and the bodies are 2D
+  if constexpr (Dim == 2)  // the vorticity grid and body pressure sensors are 2D
     if (grid) write_vorticity_grid(t, sampler, omega);
   if (probe) {
     // A dry point (fluid fraction below diagnostics::wet_fraction) has no pressure.

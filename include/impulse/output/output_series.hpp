@@ -44,8 +44,8 @@ namespace impulse::output {
 // scene's /output/directory if not. Returns `directory`.
 std::string prepare_output_directory(const std::string& directory, const std::string& scene_file);
 
-// Bodies, surface profiles and the vorticity grid are 2D: a 3D series writes the particle frames,
-// diagnostics.csv, the surface gauges and the probes.
+// Surface profiles, the vorticity grid and body pressure sensors are 2D: a 3D series writes the
+// particle frames, diagnostics.csv, the bodies' CSVs and surfaces, the surface gauges and the probes.
 template <int Dim>
 class OutputSeries {
  public:

@@ -98,7 +98,7 @@ struct BodyLoadsOutput {
 // three since 2016 (older ones need zlib).
 enum class Compression { lz4, zlib, none };
 
-// The vorticity grid and the bodies' loads are 2D.
+// The vorticity grid and the bodies' pressure sensors and load references are 2D.
 template <int Dim>
 struct OutputSettings {
   std::string directory;
