@@ -107,7 +107,7 @@ Body<Dim> make_body(const BodySpec<Dim>& spec, double dp, std::int64_t first_id)
   body.end_id = first_id + static_cast<std::int64_t>(body.particle_offsets.size());
   body.initial.centre = c;
   if (const auto* coupled = std::get_if<Coupled<Dim>>(&body.motion)) {
-    body.initial.velocity = coupled->velocity.cwiseProduct(coupled->linear_factor());
+    body.initial.velocity = coupled->free_part(coupled->velocity);
     if constexpr (Dim == 2)
       body.initial.angular_velocity = coupled->angular_velocity * coupled->angular_factor();
     else
@@ -169,7 +169,7 @@ BodyState<Dim> predicted_coupled_state(const Body<Dim>& body, const Vec<Dim>& gr
   // Positions with the velocity at the start of the step, as the fluid's predictor does.
   s.centre += dt * body.start.velocity;
   s.orientation = turned(s.orientation, body.start.angular_velocity, dt);
-  s.velocity += dt * (body.fluid_force / c.mass + gravity).cwiseProduct(c.linear_factor());
+  s.velocity += dt * c.free_part(body.fluid_force / c.mass + gravity);
   if constexpr (Dim == 2)
     s.angular_velocity += dt * c.angular_factor() * body.fluid_torque / c.inertia;
   else

@@ -116,6 +116,8 @@ struct BulletWorld<Dim>::Impl {
   std::vector<std::unique_ptr<btMotionState>> motion_states;
   std::vector<std::unique_ptr<btRigidBody>> fixed;
   std::vector<std::unique_ptr<btRigidBody>> bodies;
+  std::vector<std::unique_ptr<btTypedConstraint>> constraints;  // sliders
+  std::vector<btVector3> slide;                                 // a slider's direction per body; zero without one
   std::vector<double> angle;  // 2D, unwrapped (Bullet's rotation only knows it modulo 2 pi)
   double margin = 0.0;
   double offset = 0.0;
@@ -136,6 +138,7 @@ struct BulletWorld<Dim>::Impl {
 
   ~Impl() {
     // The world refers to its objects: take them out before they are destroyed.
+    for (auto& c : constraints) world.removeConstraint(c.get());
     for (auto& b : bodies) world.removeRigidBody(b.get());
     for (auto& b : fixed) world.removeRigidBody(b.get());
   }
@@ -185,6 +188,26 @@ int BulletWorld<Dim>::add_body(const Shape<Dim>& shape, const BodyState<Dim>& st
   body->setLinearVelocity(bt<Dim>(state.velocity));
   body->setAngularVelocity(bt_spin(state.angular_velocity));
   impl_->world.addRigidBody(body.get());
+  impl_->slide.push_back(btVector3(0.0, 0.0, 0.0));
+  if (const auto& d = properties.slide_direction) {
+    // A six-degree-of-freedom joint to the world whose x axis is the direction: x free, the
+    // other two translations and every rotation locked.
+    const btVector3 x = bt<Dim>(*d).normalized();
+    btVector3 y, z;
+    btPlaneSpace1(x, y, z);
+    const btMatrix3x3 world_axes(x.x(), y.x(), z.x(), x.y(), y.y(), z.y(), x.z(), y.z(), z.z());
+    btTransform frame;  // in the body's frame at its start pose
+    frame.setIdentity();
+    frame.setBasis(body->getWorldTransform().getBasis().transpose() * world_axes);
+    auto joint = std::make_unique<btGeneric6DofConstraint>(*body, frame, true);
+    joint->setLinearLowerLimit(btVector3(1.0, 0.0, 0.0));  // lower > upper: free
+    joint->setLinearUpperLimit(btVector3(-1.0, 0.0, 0.0));
+    joint->setAngularLowerLimit(btVector3(0.0, 0.0, 0.0));
+    joint->setAngularUpperLimit(btVector3(0.0, 0.0, 0.0));
+    impl_->world.addConstraint(joint.get(), true);
+    impl_->constraints.push_back(std::move(joint));
+    impl_->slide.back() = x;
+  }
   impl_->shapes.push_back(std::move(collision));
   impl_->motion_states.push_back(std::move(motion_state));
   impl_->bodies.push_back(std::move(body));
@@ -207,6 +230,7 @@ double BulletWorld<Dim>::deepest_overlap(int body) {
   impl_->world.performDiscreteCollisionDetection();
   const btRigidBody* target = impl_->bodies[static_cast<std::size_t>(body)].get();
   const btVector3 free_directions = target->getLinearFactor();
+  const btVector3& slide = impl_->slide[static_cast<std::size_t>(body)];
   btDispatcher& dispatcher = *impl_->world.getDispatcher();
   double deepest = 0.0;
   for (int m = 0; m < dispatcher.getNumManifolds(); ++m) {
@@ -216,7 +240,8 @@ double BulletWorld<Dim>::deepest_overlap(int body) {
       const btManifoldPoint& point = manifold.getContactPoint(p);
       // Only the part along a direction the body may move in: a box on vertical rails may
       // touch the wall it slides along.
-      const double along_free = (point.m_normalWorldOnB * free_directions).length();
+      const double along_free = slide.isZero() ? (point.m_normalWorldOnB * free_directions).length()
+                                               : std::abs(point.m_normalWorldOnB.dot(slide));
       deepest = std::max(deepest, -static_cast<double>(point.getDistance()) * along_free);
     }
   }

@@ -212,6 +212,15 @@ bodies::Coupled<Dim> read_coupled(JsonObject& o, JsonObject& m, const Shape<Dim>
   c.friction = m.number("friction", 0.5);
   if (c.friction < 0.0) m.fail("friction", "expected a coefficient >= 0, found " + describe(m.at("friction")));
   if (m.has("velocity")) c.velocity = as_vector<Dim>(m.at("velocity"), m.path_of("velocity"), s.file);
+  if (m.has("slide_along")) {
+    const Vec<Dim> d = as_vector<Dim>(m.at("slide_along"), m.path_of("slide_along"), s.file);
+    if (!(d.norm() > 0.0)) m.fail("slide_along", "expected a direction, found the zero vector");
+    if (c.constraint != bodies::Constraint::none)
+      m.fail("slide_along", "a body on a slider takes no \"constraint\" (the slider is its constraint)");
+    if (m.has("rotation") && c.rotation)
+      m.fail("rotation", "a body on a slider does not turn; leave \"rotation\" out or set it false");
+    c.slide_direction = d.normalized();
+  }
   if (!bodies::is_convex(shape))
     throw InputError(s.file, o.path_of("polygon"), "a coupled body must be convex (Bullet collides convex shapes)");
   return c;

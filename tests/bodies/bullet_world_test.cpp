@@ -196,3 +196,45 @@ TEST(BulletWorld3d, SphereRestsOnTankFloor) {
   EXPECT_NEAR(world.state(body).centre.x(), 0.5, 1e-9);
   EXPECT_NEAR(world.state(body).velocity.norm(), 0.0, 1e-3);
 }
+
+// A slider along a direction d: under gravity alone the body moves along d with a = g . d (the
+// joint's constraint force takes the rest), by semi-implicit Euler, and does not turn.
+template <int Dim>
+void slides_along(const Vec<Dim>& direction) {
+  const double g = 9.81, dt = 1e-3;
+  const int N = 500;
+  Vec<Dim> gravity = Vec<Dim>::Zero();
+  gravity.y() = -g;
+  BulletWorld<Dim> world(gravity, 1e-3);
+  Coupled<Dim> c;
+  c.mass = 2.0;
+  c.inertia = zero_axial<Dim>();
+  if constexpr (Dim == 2)
+    c.inertia = 0.01;
+  else
+    c.inertia = Vec<3>(0.01, 0.02, 0.03);
+  c.slide_direction = direction.normalized();
+  Shape<Dim> brick;
+  brick.min = Vec<Dim>::Constant(-0.05);
+  brick.max = Vec<Dim>::Constant(0.05);
+  BodyState<Dim> start;
+  start.centre = Vec<Dim>::Constant(1.0);
+  const int body = world.add_body(brick, start, c);
+  for (int n = 0; n < N; ++n) world.step(dt);
+  const double t = N * dt, along = gravity.dot(*c.slide_direction);
+  const Vec<Dim> moved = world.state(body).centre - start.centre;
+  const double expected = 0.5 * along * t * t * (1.0 + 1.0 / N);
+  std::printf(
+      "%dD slider: moved %.9f m along d (semi-implicit Euler %.9f m), %.2e m across, speed across %.2e\n", Dim,
+      moved.dot(*c.slide_direction), expected, (moved - moved.dot(*c.slide_direction) * *c.slide_direction).norm(),
+      (world.state(body).velocity - world.state(body).velocity.dot(*c.slide_direction) * *c.slide_direction).norm());
+  EXPECT_NEAR(moved.dot(*c.slide_direction) / expected, 1.0, 1e-6);
+  EXPECT_LT((moved - moved.dot(*c.slide_direction) * *c.slide_direction).norm(), 1e-6 * std::abs(expected));
+  if constexpr (Dim == 2)
+    EXPECT_NEAR(world.state(body).orientation, 0.0, 1e-9);
+  else
+    EXPECT_NEAR(Eigen::AngleAxisd(world.state(body).orientation).angle(), 0.0, 1e-9);
+}
+
+TEST(BulletWorld, SliderMovesAlongItsDirectionOnly) { slides_along<2>(Vec<2>(2.0, -1.0)); }
+TEST(BulletWorld3d, SliderMovesAlongItsDirectionOnly) { slides_along<3>(Vec<3>(2.0, -1.0, 0.5)); }

@@ -296,6 +296,15 @@ TEST(Scene3d, TwoDimensionalKeysAreRefusedWithAMessage) {
   EXPECT_EQ(error_of_3d(scene),
             "test.json: /bodies/0/motion/type: expected one of \"fixed\", \"velocity\", \"sinusoidal\", "
             "\"coupled\", found the string \"rotation\"");
+  scene["bodies"][0]["motion"] = json::parse(R"({"type": "coupled", "density": 900, "slide_along": [1, -1, 0]})");
+  EXPECT_EQ(error_of_3d(scene), "(no error)");
+  scene["bodies"][0]["motion"]["rotation"] = true;
+  EXPECT_EQ(error_of_3d(scene),
+            "test.json: /bodies/0/motion/rotation: a body on a slider does not turn; leave \"rotation\" out or set "
+            "it false");
+  scene["bodies"][0]["motion"].erase("rotation");
+  scene["bodies"][0]["motion"]["slide_along"] = json::parse("[0, 0, 0]");
+  EXPECT_EQ(error_of_3d(scene), "test.json: /bodies/0/motion/slide_along: expected a direction, found the zero vector");
   scene = minimal_scene_3d();
   scene["output"]["pressure_probes"] = json::parse(R"({"points": [[0.5, 0.1, 0.1]]})");
   scene["output"]["free_surface"] = json::parse(R"({"gauges": [[0.5, 0.1]]})");

@@ -32,7 +32,8 @@ class BulletWorld {
   void add_static_box(const Vec<Dim>& centre, double angle, const Vec<Dim>& half_size);
 
   // A dynamic body of this shape (world coordinates at t = 0; convex), in `state`. Returns
-  // its index.
+  // its index. A body with a slide direction is joined to the world by a joint that lets it
+  // move along that direction only, without turning.
   int add_body(const Shape<Dim>& shape, const BodyState<Dim>& state, const Coupled<Dim>& properties);
 
   // How far (m) a body's collision surface reaches into a wall's or another body's now, along

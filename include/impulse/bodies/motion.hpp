@@ -2,6 +2,7 @@
 // How a body moves: a prescribed law (kinematic body) or two-way coupling with the fluid
 // through Bullet (coupled body). A prescribed body still feels, and reports, the fluid's force.
 #include <array>
+#include <optional>
 #include <variant>
 #include <vector>
 
@@ -62,7 +63,15 @@ struct Coupled {
   double friction = 0.5;  // Coulomb coefficient against walls (against bodies: the product)
   Vec<Dim> velocity = Vec<Dim>::Zero();
   Spin<Dim> angular_velocity = zero_axial<Dim>();
+  // A slider: the body moves along this unit direction only, without turning (a block sliding
+  // down a slope); `constraint` is none then.
+  std::optional<Vec<Dim>> slide_direction;
 
+  // The part of an acceleration (or velocity) the body may take.
+  Vec<Dim> free_part(const Vec<Dim>& a) const {
+    return slide_direction ? Vec<Dim>(a.dot(*slide_direction) * *slide_direction)
+                           : Vec<Dim>(a.cwiseProduct(linear_factor()));
+  }
   Vec<Dim> linear_factor() const {
     Vec<Dim> free = Vec<Dim>::Ones();
     if (constraint == Constraint::vertical)
@@ -72,10 +81,11 @@ struct Coupled {
     return free;
   }
   Spin<Dim> angular_factor() const {
+    const bool turns = rotation && !slide_direction;
     if constexpr (Dim == 2)
-      return rotation ? 1.0 : 0.0;
+      return turns ? 1.0 : 0.0;
     else
-      return rotation ? Vec<3>::Ones() : Vec<3>::Zero();
+      return turns ? Vec<3>::Ones() : Vec<3>::Zero();
   }
 };
 
