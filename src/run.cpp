@@ -98,6 +98,9 @@ RunSummary run(Simulation<Dim>& sim, const RunOptions& options, std::ostream& lo
   summary.steps = sim.step_count();
   summary.rate_evaluations = sim.rate_evaluations();
   summary.particles = sim.particles().size();
+  if (summary.particles > 0)
+    summary.neighbour_entries_per_particle =
+        static_cast<double>(sim.neighbours().entries()) / static_cast<double>(summary.particles);
   summary.simulated_time = sim.time();
   summary.particle_steps_per_second = summary.wall_seconds > 0 ? particle_steps / summary.wall_seconds : 0.0;
   summary.particle_force_evaluations_per_second =
@@ -122,6 +125,11 @@ void print_report(const RunSummary& s, const PassTimers& timers, std::ostream& o
   if (s.peak_resident_bytes > 0 && s.particles > 0) {
     std::snprintf(line, sizeof line, "memory: peak resident %.1f MiB (the whole process), %.0f bytes per particle\n",
                   s.peak_resident_bytes / 1048576.0, s.peak_resident_bytes / static_cast<double>(s.particles));
+    out << line;
+  }
+  if (s.neighbour_entries_per_particle > 0) {
+    std::snprintf(line, sizeof line, "neighbours: %.1f list entries per particle at the end (within support + skin)\n",
+                  s.neighbour_entries_per_particle);
     out << line;
   }
   out << "time per pass:\n";

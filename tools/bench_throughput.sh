@@ -12,6 +12,14 @@
 #                                            --set /density_filter/delta_sph=0 to time the pair
 #                                            pass without density diffusion, --threads is not
 #                                            accepted (THREADS=1 in the environment instead)
+#   tools/bench_throughput.sh --3d [STEPS]   SPHERIC Test 2 (scenes/spheric_test2_3d.json) at
+#                                            dp = 0.055 and 0.0389 m beside the 2D dam break at
+#                                            dp = 0.00707 m with Test 2's integrator, 1 and 2
+#                                            threads (default 200 steps);
+#                                            adds the neighbour-list entries per particle, the
+#                                            pair pass's time per listed entry (its seconds over
+#                                            entries x particles x evaluations, the list at the
+#                                            end) and the peak memory per particle
 #   tools/bench_throughput.sh --shared [END] [impulse run options...]
 #                                            a run on a shared machine: the same 2-thread run
 #                                            (dp = 0.02 m to END s of simulated time, default
@@ -36,6 +44,31 @@ run() {  # threads dp extra-args...
       END { printf "%-8s %-7s %10s %8s %8s %10s %14s %14s\n", dp, threads, particles, steps, evals, wall, ps, pfe }'
 }
 
+if [ "${1:-}" = "--3d" ]; then
+  steps="${2:-200}"
+  printf "%-8s %-7s %-7s %10s %8s %10s %14s %12s %14s %12s\n" "case" "dp_m" "threads" "particles" "steps" "wall_s" \
+    "particle_st/s" "entries/pt" "pair_ns/entry" "bytes/pt"
+  # The 2D case with Test 2's integrator (kick-drift-kick at CFL 0.8): the same pair pass (Wendland
+  # C2, artificial viscosity 0.02, delta-SPH 0.1) in both dimensions.
+  kdk="--set '/time={\"integrator\": \"kick_drift_kick\", \"cfl\": 0.8, \"end\": 1.5}'"
+  for spec in "2D $scene 0.00707 $kdk" "3D $here/scenes/spheric_test2_3d.json 0.055" \
+              "3D $here/scenes/spheric_test2_3d.json 0.0389"; do
+    eval "set -- $spec"
+    for threads in 1 2; do
+      "$impulse" run "$2" --quiet --threads "$threads" --out "$out/run" --set /particle_spacing="$3" \
+        --set /output/interval=1000 --max-steps "$steps" "${@:4}" 2>&1 |
+        awk -v case="$1" -v threads="$threads" -v dp="$3" '
+          /^simulated/ { wall = $5; steps = $10; evals = $12; particles = $15 }
+          /^throughput/ { ps = $2 }
+          /^memory/ { bytes = $(NF - 3) }
+          /^neighbours:/ { entries = $2 }
+          /density rate \+ forces/ { pair = $(NF - 3) }
+          END { printf "%-8s %-7s %-7s %10s %8s %10s %14s %12s %14.2f %12s\n", case, dp, threads, particles, steps,
+                       wall, ps, entries, 1e9 * pair / (entries * particles * evals), bytes }'
+    done
+  done
+  exit 0
+fi
 if [ "${1:-}" = "--shared" ]; then
   end=0.1
   if [ $# -ge 2 ] && [ "${2#-}" = "$2" ]; then end=$2; shift 2; else shift; fi

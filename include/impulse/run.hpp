@@ -36,6 +36,7 @@ struct RunSummary {
   bool interrupted = false;          // stopped on request before the end time
   std::string checkpoint_file;       // the last checkpoint written, if any
   double peak_resident_bytes = 0.0;  // the process's peak resident memory (getrusage), bytes
+  double neighbour_entries_per_particle = 0.0;  // of the list at the end (within support + skin)
 };
 
 // Runs until the end time (or max_steps, or a stop request). A SimulationError is rethrown after
