@@ -64,12 +64,20 @@ BodyState<2> table_state(const Body<2>& body, const TableMotion& table, double t
   return s;
 }
 
-BodyState<2> rotation_state(const Body<2>& body, const RotationAbout& law, double t) {
-  BodyState<2> s = body.initial;
-  s.orientation = body.initial.orientation + law.angular_velocity * t;
-  s.centre = law.pivot + rotation(law.angular_velocity * t) * (body.initial.centre - law.pivot);
+template <int Dim>
+BodyState<Dim> rotation_state(const Body<Dim>& body, const RotationAbout<Dim>& law, double t) {
+  BodyState<Dim> s = body.initial;
+  if constexpr (Dim == 2) {
+    s.orientation = body.initial.orientation + law.angular_velocity * t;
+    s.centre = law.pivot + rotation(law.angular_velocity * t) * (body.initial.centre - law.pivot);
+    s.velocity = point_velocity(BodyState<2>{law.pivot, 0.0, Vec<2>::Zero(), law.angular_velocity}, s.centre);
+  } else {
+    s.orientation = turned(body.initial.orientation, law.angular_velocity, t);
+    s.centre =
+        law.pivot + rotation(turned(unrotated<3>(), law.angular_velocity, t)) * (body.initial.centre - law.pivot);
+    s.velocity = spin_cross(law.angular_velocity, Vec<3>(s.centre - law.pivot));
+  }
   s.angular_velocity = law.angular_velocity;
-  s.velocity = point_velocity(BodyState<2>{law.pivot, 0.0, Vec<2>::Zero(), law.angular_velocity}, s.centre);
   return s;
 }
 
@@ -149,10 +157,7 @@ BodyState<Dim> prescribed_state(const Body<Dim>& body, double t0, double dt) {
                           s.angular_velocity = zero_axial<Dim>();
                           return s;
                         },
-                        [&](const RotationAbout& law) {
-                          if constexpr (Dim == 2) return rotation_state(body, law, t);
-                          return body.start;  // 2D only: a 3D motion holds no such law
-                        },
+                        [&](const RotationAbout<Dim>& law) { return rotation_state(body, law, t); },
                         [&](const TableMotion& table) {
                           if constexpr (Dim == 2) return table_state(body, table, t);
                           return body.start;

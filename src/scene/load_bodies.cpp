@@ -231,7 +231,7 @@ bodies::Motion<Dim> read_motion(JsonObject& o, const Shape<Dim>& shape, const Se
   JsonObject m = o.object("motion");
   const std::vector<std::string> types =
       Dim == 2 ? std::vector<std::string>{"fixed", "velocity", "sinusoidal", "rotation", "table", "coupled"}
-               : std::vector<std::string>{"fixed", "velocity", "sinusoidal", "coupled"};
+               : std::vector<std::string>{"fixed", "velocity", "sinusoidal", "rotation", "coupled"};
   const std::string type = m.choice("type", types, "fixed");
   bodies::Motion<Dim> motion = bodies::Fixed{};
   if (type == "velocity") {
@@ -259,12 +259,16 @@ bodies::Motion<Dim> read_motion(JsonObject& o, const Shape<Dim>& shape, const Se
     motion = law;
   } else if (type == "coupled") {
     motion = read_coupled(o, m, shape, s);
+  } else if (type == "rotation") {
+    bodies::RotationAbout<Dim> law;
+    law.pivot = as_vector<Dim>(m.at("pivot"), m.path_of("pivot"), s.file);
+    if constexpr (Dim == 2)
+      law.angular_velocity = m.number("angular_velocity");
+    else
+      law.angular_velocity = as_vector<3>(m.at("angular_velocity"), m.path_of("angular_velocity"), s.file);
+    motion = law;
   } else if constexpr (Dim == 2) {
-    if (type == "rotation")
-      motion =
-          bodies::RotationAbout{as_vector<2>(m.at("pivot"), m.path_of("pivot"), s.file), m.number("angular_velocity")};
-    else if (type == "table")
-      motion = read_table(m, s.file);
+    if (type == "table") motion = read_table(m, s.file);
   }
   m.finish();
   return motion;

@@ -131,3 +131,43 @@ TEST(MotionLaw, BadLawsFailAtLoad) {
   EXPECT_NE(error_of(json::parse(R"J({ "type": "falling" })J")).find("/bodies/0/motion/type"), std::string::npos);
   EXPECT_NE(error_of(json::parse(R"J({ "type": "fixed", "speed": 1 })J")).find("speed"), std::string::npos);
 }
+
+// 3D: a box turning at a constant rate about a tilted axis through a pivot. Its centre and every
+// particle follow Rodrigues' rotation of their start offsets from the pivot, and the velocities
+// are omega x (x - pivot), against a central difference of the positions.
+TEST(MotionLaw, RotationAboutATiltedAxisIn3d) {
+  const auto settings = parse_scene<3>(json::parse(R"J({
+    "dimension": 3,
+    "domain": { "min": [0, 0, 0], "max": [1, 1, 1] },
+    "particle_spacing": 0.02,
+    "fluid_properties": { "sound_speed": 15 },
+    "time": { "end": 1 },
+    "fluid": [ { "box": { "min": [0, 0, 0], "max": [1, 0.2, 1] } } ],
+    "walls": [ { "tank": { "min": [0, 0, 0], "max": [1, 1, 1] } } ],
+    "bodies": [ { "name": "paddle", "box": { "min": [0.4, 0.4, 0.45], "max": [0.6, 0.5, 0.55] },
+                  "motion": { "type": "rotation", "pivot": [0.5, 0.7, 0.5], "angular_velocity": [0.6, 0.8, 1.2] } } ],
+    "output": { "directory": "unused", "interval": 1 }
+  })J"),
+                                       "rotation_3d.json");
+  auto body = bodies::make_body(settings.bodies[0], settings.particle_spacing, 0);
+  const Vec<3> pivot(0.5, 0.7, 0.5), omega(0.6, 0.8, 1.2);
+  const double rate = omega.norm();
+  const Vec<3> k = omega / rate;
+  // x - pivot after turning by angle a about k (Rodrigues).
+  auto rodrigues = [&](const Vec<3>& r, double a) {
+    return Vec<3>(r * std::cos(a) + k.cross(r) * std::sin(a) + k * k.dot(r) * (1.0 - std::cos(a)));
+  };
+  const double t = 0.7, h = 1e-6;
+  auto state_at = [&](double time) { return bodies::prescribed_state(body, time, 0.0); };
+  const auto s = state_at(t);
+  const Vec<3> c0 = body.initial.centre;
+  EXPECT_LT((s.centre - (pivot + rodrigues(c0 - pivot, rate * t))).norm(), 1e-14);
+  for (const Vec<3>& offset : body.particle_offsets) {
+    const Vec<3> x = bodies::point_position(s, offset);
+    EXPECT_LT((x - (pivot + rodrigues(c0 + offset - pivot, rate * t))).norm(), 1e-14);
+    const Vec<3> central =
+        (bodies::point_position(state_at(t + h), offset) - bodies::point_position(state_at(t - h), offset)) / (2.0 * h);
+    EXPECT_LT((bodies::point_velocity(s, x) - omega.cross(x - pivot)).norm(), 1e-14);
+    EXPECT_LT((central - omega.cross(x - pivot)).norm(), 1e-8);
+  }
+}

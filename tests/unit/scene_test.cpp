@@ -292,10 +292,10 @@ TEST(Scene3d, TwoDimensionalKeysAreRefusedWithAMessage) {
             "test.json: /bodies/0: expected exactly one of \"box\", \"sphere\" or \"cylinder\" (its axis along z), "
             "found the object {\"circle\":{\"center\":[0.5,0.5],\"radius\":0.05},\"name\":\"ball\"}");
   scene["bodies"] = json::parse(
-      R"([{"name": "ball", "sphere": {"center": [0.5, 0.5, 0.1], "radius": 0.05}, "motion": {"type": "rotation"}}])");
+      R"([{"name": "ball", "sphere": {"center": [0.5, 0.5, 0.1], "radius": 0.05}, "motion": {"type": "table"}}])");
   EXPECT_EQ(error_of_3d(scene),
             "test.json: /bodies/0/motion/type: expected one of \"fixed\", \"velocity\", \"sinusoidal\", "
-            "\"coupled\", found the string \"rotation\"");
+            "\"rotation\", \"coupled\", found the string \"table\"");
   scene["bodies"][0]["motion"] = json::parse(R"({"type": "coupled", "density": 900, "slide_along": [1, -1, 0]})");
   EXPECT_EQ(error_of_3d(scene), "(no error)");
   scene["bodies"][0]["motion"]["rotation"] = true;

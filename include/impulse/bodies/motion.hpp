@@ -33,10 +33,12 @@ struct SinusoidalTranslation {
   double phase = 0.0;
 };
 
-// Rotation at a constant rate about a fixed point (2D).
+// Rotation at a constant rate about a fixed point (3D: about the axis through it along the
+// angular velocity vector).
+template <int Dim>
 struct RotationAbout {
-  Vec<2> pivot = Vec<2>::Zero();
-  double angular_velocity = 0.0;
+  Vec<Dim> pivot = Vec<Dim>::Zero();
+  Spin<Dim> angular_velocity = zero_axial<Dim>();  // rad/s
 };
 
 // A table of displacements (of the centre from where the shape puts it) and angles against
@@ -93,11 +95,11 @@ template <int Dim>
 struct MotionOf;
 template <>
 struct MotionOf<2> {
-  using type = std::variant<Fixed, VelocityLaw<2>, SinusoidalTranslation<2>, RotationAbout, TableMotion, Coupled<2>>;
+  using type = std::variant<Fixed, VelocityLaw<2>, SinusoidalTranslation<2>, RotationAbout<2>, TableMotion, Coupled<2>>;
 };
 template <>
 struct MotionOf<3> {
-  using type = std::variant<Fixed, VelocityLaw<3>, SinusoidalTranslation<3>, Coupled<3>>;
+  using type = std::variant<Fixed, VelocityLaw<3>, SinusoidalTranslation<3>, RotationAbout<3>, Coupled<3>>;
 };
 template <int Dim>
 using Motion = typename MotionOf<Dim>::type;
