@@ -14,17 +14,15 @@ struct overloaded : Fs... {
   using Fs::operator()...;
 };
 
-// The values of a VelocityLaw's variables, t, x, y (, z), angle (2D), bottom, top
-// (scene/load_bodies.cpp).
+// The values of a VelocityLaw's variables (scene/load_bodies.cpp): t, x, y, angle, bottom, top
+// in 2D; t, x, y, z, bottom, top in 3D.
 template <int Dim>
-std::vector<double> law_arguments(const Body<Dim>& body, const BodyState<Dim>& s, double t) {
+std::array<double, 6> law_arguments(const Body<Dim>& body, const BodyState<Dim>& s, double t) {
   const auto [bottom, top] = body.vertical_extent(s);
-  std::vector<double> arguments{t};
-  for (int d = 0; d < Dim; ++d) arguments.push_back(s.centre[d]);
-  if constexpr (Dim == 2) arguments.push_back(s.orientation);
-  arguments.push_back(bottom);
-  arguments.push_back(top);
-  return arguments;
+  if constexpr (Dim == 2)
+    return {t, s.centre.x(), s.centre.y(), s.orientation, bottom, top};
+  else
+    return {t, s.centre.x(), s.centre.y(), s.centre.z(), bottom, top};
 }
 
 // The velocity a VelocityLaw gives in state s at time t.

@@ -51,16 +51,20 @@ btVector3 half_extents(const Vec<Dim>& half) {
   return out;
 }
 
+// A box of these half sizes, its collision margin kept inside it.
+template <int Dim>
+std::unique_ptr<btBoxShape> box_shape(const Vec<Dim>& half, double margin) {
+  auto box = std::make_unique<btBoxShape>(half_extents<Dim>(half));
+  box->setMargin(std::min(margin, 0.5 * half.minCoeff()));
+  return box;
+}
+
 // The collision shape of a body, centred on its centroid, `offset` out from its surface.
 std::unique_ptr<btCollisionShape> collision_shape(const Shape<2>& shape, double margin, double offset) {
   const Vec<2> c = centroid(shape);
   switch (shape.type) {
-    case Shape<2>::Type::box: {
-      const Vec<2> half = (0.5 * (shape.max - shape.min)).array() + offset;
-      auto box = std::make_unique<btBoxShape>(half_extents<2>(half));
-      box->setMargin(std::min(margin, 0.5 * half.minCoeff()));
-      return box;
-    }
+    case Shape<2>::Type::box:
+      return box_shape<2>((0.5 * (shape.max - shape.min)).array() + offset, margin);
     case Shape<2>::Type::circle: {
       const double radius = shape.radius + offset;
       auto cylinder = std::make_unique<btCylinderShapeZ>(btVector3(radius, radius, half_depth));
@@ -81,12 +85,8 @@ std::unique_ptr<btCollisionShape> collision_shape(const Shape<2>& shape, double 
 
 std::unique_ptr<btCollisionShape> collision_shape(const Shape<3>& shape, double margin, double offset) {
   switch (shape.type) {
-    case Shape<3>::Type::box: {
-      const Vec<3> half = (0.5 * (shape.max - shape.min)).array() + offset;
-      auto box = std::make_unique<btBoxShape>(half_extents<3>(half));
-      box->setMargin(std::min(margin, 0.5 * half.minCoeff()));
-      return box;
-    }
+    case Shape<3>::Type::box:
+      return box_shape<3>((0.5 * (shape.max - shape.min)).array() + offset, margin);
     case Shape<3>::Type::sphere:  // Bullet's sphere is all margin: its radius
       return std::make_unique<btSphereShape>(shape.radius + offset);
     case Shape<3>::Type::cylinder: {
@@ -157,9 +157,7 @@ BulletWorld<Dim>::~BulletWorld() = default;
 
 template <int Dim>
 void BulletWorld<Dim>::add_static_box(const Vec<Dim>& centre, double angle, const Vec<Dim>& half_size_geometric) {
-  const Vec<Dim> half_size = half_size_geometric.array() + impl_->offset;
-  auto shape = std::make_unique<btBoxShape>(half_extents<Dim>(half_size));
-  shape->setMargin(std::min(impl_->margin, 0.5 * half_size.minCoeff()));
+  auto shape = box_shape<Dim>(half_size_geometric.array() + impl_->offset, impl_->margin);
   btRigidBody::btRigidBodyConstructionInfo info(0.0, nullptr, shape.get());
   info.m_startWorldTransform.setIdentity();
   info.m_startWorldTransform.setOrigin(bt<Dim>(centre));
