@@ -20,7 +20,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
 pkg_check_modules(HWY REQUIRED IMPORTED_TARGET libhwy)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-find_package(VTK 9 REQUIRED COMPONENTS CommonCore CommonDataModel CommonExecutionModel IOXML)
+find_package(VTK 9 REQUIRED COMPONENTS CommonCore CommonDataModel CommonExecutionModel IOXML IOGeometry FiltersCore)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
@@ -59,6 +59,7 @@ add_library(impulse
   src/scene/load_viscosity.cpp
   src/scene/load_output.cpp
   src/scene/geometry.cpp
+  src/geometry/closed_surface.cpp
   src/scene/lattice.cpp
   src/scene/expression.cpp
   src/output/vtk_writer.cpp
@@ -84,7 +85,7 @@ target_include_directories(impulse PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_include_directories(impulse PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(impulse
   PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json
-  PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::IOXML muparser::muparser PkgConfig::BULLET PkgConfig::HWY impulse_warnings)
+  PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::IOXML VTK::IOGeometry VTK::FiltersCore muparser::muparser PkgConfig::BULLET PkgConfig::HWY impulse_warnings)
 
 # The busy-wait bound of libgomp's threads (GOMP_SPINCOUNT) the program and the tests run with
 # unless the user sets OMP_WAIT_POLICY or GOMP_SPINCOUNT (src/cli/thread_wait.hpp).

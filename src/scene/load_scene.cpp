@@ -95,7 +95,18 @@ void read_velocity(const json& value, const std::string& path, const std::string
   }
 }
 
-// Regions: boxes, circles (3D: spheres) and, in 2D, polygons.
+// A closed surface (3D) within the domain: its bounding box is.
+template <int Dim>
+void check_inside_domain(const Settings<Dim>& s, const geometry::ClosedSurface& surface, const std::string& path,
+                         const std::string& what) {
+  if constexpr (Dim == 3)
+    if (!s.domain.contains(surface.lower()) || !s.domain.contains(surface.upper()))
+      throw InputError(s.file, path,
+                       what + " lies (partly) outside the domain: its bounding box is " +
+                           scene::coordinates<3>(surface.lower()) + " to " + scene::coordinates<3>(surface.upper()));
+}
+
+// Regions: boxes, circles (3D: spheres), polygons (2D) and closed surfaces (3D).
 template <int Dim>
 void read_fluid(JsonObject& root, Settings<Dim>& s) {
   const std::string round = Dim == 2 ? "circle" : "sphere";
@@ -108,12 +119,16 @@ void read_fluid(JsonObject& root, Settings<Dim>& s) {
     FluidRegion<Dim> region;
     region.json_path = o.path();
     const bool polygon = Dim == 2 && o.has("polygon");
-    if (int(o.has("box")) + int(polygon) + int(o.has(round)) != 1)
-      throw InputError(s.file, o.path(),
-                       Dim == 2
-                           ? "expected exactly one of \"box\", \"circle\" or \"polygon\", found " + describe(list[k])
-                           : "expected exactly one of \"box\" or \"sphere\", found " + describe(list[k]));
-    if (o.has(round)) {
+    const bool stl = Dim == 3 && o.has("stl");
+    if (int(o.has("box")) + int(polygon) + int(o.has(round)) + int(stl) != 1)
+      throw InputError(
+          s.file, o.path(),
+          Dim == 2 ? "expected exactly one of \"box\", \"circle\" or \"polygon\", found " + describe(list[k])
+                   : "expected exactly one of \"box\", \"sphere\" or \"stl\", found " + describe(list[k]));
+    if (stl) {
+      region.surface = scene::read_stl_surface(o, "stl");
+      check_inside_domain<Dim>(s, *region.surface, o.path_of("stl"), "fluid region");
+    } else if (o.has(round)) {
       JsonObject c = o.object(round);
       region.circle =
           Circle<Dim>{scene::as_vector<Dim>(c.at("center"), c.path_of("center"), s.file), c.positive("radius")};
@@ -143,8 +158,8 @@ void read_fluid(JsonObject& root, Settings<Dim>& s) {
   }
 }
 
-// Tanks (a floor at the lowest y and side walls, open at the top), boxes (solid blocks) and, in
-// 2D, polylines. Along a periodic axis a tank has no side walls and spans the domain, so its
+// Tanks (a floor at the lowest y and side walls, open at the top), boxes (solid blocks), polylines
+// (2D) and solids bounded by closed surfaces (3D). Along a periodic axis a tank has no side walls and spans the domain, so its
 // floor closes on itself.
 template <int Dim>
 void read_walls(JsonObject& root, Settings<Dim>& s) {
@@ -157,13 +172,14 @@ void read_walls(JsonObject& root, Settings<Dim>& s) {
     WallSpec<Dim> wall;
     wall.json_path = o.path();
     const bool polyline = Dim == 2 && o.has("polyline");
-    if (int(o.has("tank")) + int(o.has("box")) + int(polyline) != 1)
-      throw InputError(s.file, o.path(),
-                       Dim == 2
-                           ? "expected exactly one of \"tank\", \"box\" or \"polyline\", found " + describe(list[k])
-                           : "expected exactly one of \"tank\" or \"box\" (walls from meshes are to come), found " +
-                                 describe(list[k]));
+    const bool stl = Dim == 3 && o.has("stl");
+    if (int(o.has("tank")) + int(o.has("box")) + int(polyline) + int(stl) != 1)
+      throw InputError(
+          s.file, o.path(),
+          Dim == 2 ? "expected exactly one of \"tank\", \"box\" or \"polyline\", found " + describe(list[k])
+                   : "expected exactly one of \"tank\", \"box\" or \"stl\", found " + describe(list[k]));
     if (o.has("box")) wall.block = read_box<Dim>(o, "box");
+    if (stl) wall.solid = scene::read_stl_surface(o, "stl");
     if (o.has("tank")) {
       wall.tank = read_box<Dim>(o, "tank");
       if (s.periodic[1])

@@ -1,5 +1,8 @@
 #include "impulse/scene/scene_readers.hpp"
 
+#include <filesystem>
+#include <stdexcept>
+
 namespace impulse::scene {
 
 std::string names_of(const std::vector<std::string>& variables) {
@@ -25,6 +28,34 @@ Box<Dim> read_box(JsonObject& parent, const std::string& key) {
 
 template Box<2> read_box<2>(JsonObject&, const std::string&);
 template Box<3> read_box<3>(JsonObject&, const std::string&);
+
+geometry::SharedSurface read_stl_surface(JsonObject& parent, const std::string& key) {
+  const json& value = parent.at(key);
+  std::string name;
+  double scale = 1.0;
+  Vec<3> translate = Vec<3>::Zero();
+  if (value.is_string()) {
+    name = value.get<std::string>();
+  } else {
+    if (!value.is_object())
+      throw InputError(parent.file(), parent.path_of(key),
+                       "expected the path of an STL file or {\"file\": path, \"scale\": s, \"translate\": [x, y, z]}, "
+                       "found " +
+                           describe(value));
+    JsonObject o = parent.object(key);
+    name = o.string("file");
+    scale = o.positive("scale", 1.0);
+    if (o.has("translate")) translate = as_vector<3>(o.at("translate"), o.path_of("translate"), o.file());
+    o.finish();
+  }
+  std::filesystem::path file = name;
+  if (file.is_relative()) file = std::filesystem::path(parent.file()).parent_path() / file;
+  try {
+    return geometry::read_stl(file.string(), scale, translate);
+  } catch (const std::runtime_error& e) {
+    throw InputError(parent.file(), parent.path_of(key), e.what());
+  }
+}
 
 std::map<std::string, double> read_constants(JsonObject c) {
   std::map<std::string, double> constants;

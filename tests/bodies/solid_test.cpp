@@ -50,14 +50,6 @@ std::pair<double, Vec<3>> lattice_sums(const Shape<3>& s, const Vec<3>& lo, cons
   return {volume, Vec<3>(second.y() + second.z(), second.x() + second.z(), second.x() + second.y())};
 }
 
-// The volume a closed mesh encloses, sum of (a . (b x c)) / 6: positive when it faces out.
-double enclosed_volume(const SurfaceMesh& mesh) {
-  double v = 0.0;
-  for (const auto& t : mesh.triangles)
-    v += mesh.vertices[t[0]].dot(mesh.vertices[t[1]].cross(mesh.vertices[t[2]])) / 6.0;
-  return v;
-}
-
 double smallest_distance(const std::vector<Vec<3>>& points) {
   double d = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < points.size(); ++i)
@@ -88,17 +80,11 @@ TEST(Solid, SurfacesAreClosedAndFaceOutward) {
   const double dp = 0.01;
   for (const Shape<3>& s : {box(), round(Shape<3>::Type::sphere), round(Shape<3>::Type::cylinder)}) {
     const SurfaceMesh mesh = surface(s, dp);
-    // Closed: every edge is shared by exactly two triangles, once in each direction.
-    std::map<std::pair<int, int>, int> edges;
-    for (const auto& t : mesh.triangles)
-      for (int k = 0; k < 3; ++k) ++edges[{t[k], t[(k + 1) % 3]}];
-    for (const auto& [edge, count] : edges) {
-      EXPECT_EQ(count, 1);
-      EXPECT_EQ(edges.count({edge.second, edge.first}), 1u);
-    }
+    // Closed, every edge shared by two triangles once in each direction, facing out.
+    EXPECT_EQ(geometry::mesh_defects(mesh), "");
     // An inscribed polyhedron: its volume a little below the shape's (the box's exactly), and
     // every triangle facing away from the centroid.
-    const double v = enclosed_volume(mesh);
+    const double v = geometry::enclosed_volume(mesh);
     EXPECT_LE(v, volume(s) * (1.0 + 1e-12));
     EXPECT_GT(v, volume(s) * 0.97);
     for (const auto& t : mesh.triangles) {

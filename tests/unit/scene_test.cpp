@@ -2,13 +2,17 @@
 // file, the JSON path, what was expected and what was found.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 
 #include "impulse/errors.hpp"
 #include "impulse/scene/geometry.hpp"
 #include "impulse/scene/lattice.hpp"
 #include "impulse/scene/load_scene.hpp"
+#include "../geometry/stl_files.hpp"
+#include "impulse/boundaries/wall_leaks.hpp"
 #include "minimal_scene.hpp"
 
 using nlohmann::json;
@@ -270,6 +274,91 @@ TEST(Scene3d, BlockWallHasLayersInsideItsFaces) {
   EXPECT_EQ(fluid.position.size(), 50u * 20u * 10u - 10u * 6u * 6u);
 }
 
+// Walls and fluid from STL files: a box given as an STL surface makes the same lattice points
+// as the built-in box when its faces lie on the lattice's cell faces (here they do), so each
+// STL result is checked point for point against the built-in one.
+std::vector<Vec<3>> sorted(std::vector<Vec<3>> points) {
+  std::sort(points.begin(), points.end(), [](const Vec<3>& a, const Vec<3>& b) {
+    return std::lexicographical_compare(a.data(), a.data() + 3, b.data(), b.data() + 3);
+  });
+  return points;
+}
+
+std::string stl_file(const std::string& name, const geometry::SurfaceMesh& mesh) {
+  const auto dir = std::filesystem::path(IMPULSE_BINARY_DIR) / "test_stl";
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / name).string();
+  test_stl::write_ascii_stl(path, mesh);
+  return path;
+}
+
+TEST(Scene3d, StlWallAndFluidMakeTheBuiltInBoxesPoints) {
+  const Vec<3> lo(0.4, 0.0, 0.04), hi(0.6, 0.12, 0.16);
+  json with_box = minimal_scene_3d();
+  with_box["walls"].push_back({{"box", {{"min", {lo.x(), lo.y(), lo.z()}}, {"max", {hi.x(), hi.y(), hi.z()}}}},
+                               {"layers", 2}});
+  json with_stl = minimal_scene_3d();
+  with_stl["walls"].push_back({{"stl", stl_file("block.stl", test_stl::box_mesh(lo, hi))}, {"layers", 2}});
+  const auto box = parse_scene<3>(with_box, "test.json"), stl = parse_scene<3>(with_stl, "test.json");
+  const auto box_walls = scene::wall_points(box), stl_walls = scene::wall_points(stl);
+  ASSERT_EQ(stl_walls.size(), box_walls.size());
+  const auto a = sorted(box_walls), b = sorted(stl_walls);
+  for (std::size_t i = 0; i < a.size(); ++i) ASSERT_LT((a[i] - b[i]).norm(), 1e-12) << a[i].transpose();
+  const auto box_fluid = scene::fluid_points(box, box_walls).position;
+  EXPECT_EQ(sorted(scene::fluid_points(stl, stl_walls).position), sorted(box_fluid));
+  // The leak check counts a point inside the STL wall beyond its first row, as the block's.
+  for (const Vec<3>& x : {Vec<3>(0.5, 0.06, 0.1), Vec<3>(0.41, 0.06, 0.1), Vec<3>(0.395, 0.06, 0.1)})
+    EXPECT_EQ(boundaries::inside_wall<3>(stl.walls[1], stl.periodic, 0.02, x),
+              boundaries::inside_wall<3>(box.walls[1], box.periodic, 0.02, x))
+        << x.transpose();
+
+  json fluid_stl = minimal_scene_3d();
+  fluid_stl["fluid"][0] = {{"stl", {{"file", stl_file("water_mm.stl", test_stl::box_mesh(1000.0 * lo, 1000.0 * hi))},
+                                    {"scale", 0.001}}}};
+  json fluid_box = minimal_scene_3d();
+  fluid_box["fluid"][0] = with_box["walls"][1];
+  fluid_box["fluid"][0].erase("layers");
+  const auto water_stl = parse_scene<3>(fluid_stl, "test.json"), water_box = parse_scene<3>(fluid_box, "test.json");
+  const auto from_stl = scene::fluid_points(water_stl, scene::wall_points(water_stl)).position;
+  EXPECT_EQ(from_stl.size(), 10u * 6u * 6u);
+  EXPECT_EQ(sorted(from_stl), sorted(scene::fluid_points(water_box, scene::wall_points(water_box)).position));
+}
+
+TEST(Scene3d, StlErrorsNameTheFileAndTheKey) {
+  auto error_of_3d = [](const json& scene) {
+    try {
+      parse_scene<3>(scene, "test.json");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("(no error)");
+  };
+  geometry::SurfaceMesh open = test_stl::box_mesh(Vec<3>(0.4, 0.0, 0.04), Vec<3>(0.6, 0.12, 0.16));
+  open.triangles.pop_back();
+  const std::string path = stl_file("open_block.stl", open);
+  json scene = minimal_scene_3d();
+  scene["walls"].push_back({{"stl", path}});
+  EXPECT_EQ(error_of_3d(scene).find("test.json: /walls/1/stl: the STL file \"" + path +
+                                    "\" is not the surface of a solid: it is not closed: 3 edges belong to one "
+                                    "triangle only"),
+            0u)
+      << error_of_3d(scene);
+  scene = minimal_scene_3d();
+  scene["fluid"][0] = {{"stl", {{"file", "no_such.stl"}, {"scale", -1}}}};
+  EXPECT_EQ(error_of_3d(scene), "test.json: /fluid/0/stl/scale: expected a number > 0, found the number -1");
+  scene["fluid"][0]["stl"].erase("scale");
+  EXPECT_EQ(error_of_3d(scene), "test.json: /fluid/0/stl: cannot open the STL file \"no_such.stl\"");
+  scene = minimal_scene_3d();
+  scene["fluid"][0] = {{"stl", stl_file("outside.stl", test_stl::box_mesh(Vec<3>(0.8, 0.1, 0.1), Vec<3>(1.2, 0.2, 0.15)))}};
+  EXPECT_NE(error_of_3d(scene).find("test.json: /fluid/0/stl: fluid region lies (partly) outside the domain"), std::string::npos)
+      << error_of_3d(scene);
+  json flat = minimal_scene();
+  flat["walls"].push_back({{"stl", path}});
+  EXPECT_EQ(error_of(flat).find("test.json: /walls/1: expected exactly one of \"tank\", \"box\" or \"polyline\""),
+            0u)
+      << error_of(flat);
+}
+
 TEST(Scene3d, TwoDimensionalKeysAreRefusedWithAMessage) {
   auto error_of_3d = [](const json& scene) {
     try {
@@ -283,8 +372,7 @@ TEST(Scene3d, TwoDimensionalKeysAreRefusedWithAMessage) {
   EXPECT_EQ(error_of_3d(scene), "(no error)");
   scene["walls"][0] = json::parse(R"({"polyline": [[0, 0], [1, 0]]})");
   EXPECT_EQ(error_of_3d(scene),
-            "test.json: /walls/0: expected exactly one of \"tank\" or \"box\" (walls from meshes are to come), found "
-            "the object "
+            "test.json: /walls/0: expected exactly one of \"tank\", \"box\" or \"stl\", found the object "
             "{\"polyline\":[[0,0],[1,0]]}");
   scene = minimal_scene_3d();
   scene["bodies"] = json::parse(R"([{"name": "ball", "circle": {"center": [0.5, 0.5], "radius": 0.05}}])");

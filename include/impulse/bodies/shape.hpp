@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "impulse/bodies/body_state.hpp"
+#include "impulse/geometry/closed_surface.hpp"
 #include "impulse/vector.hpp"
 
 namespace impulse::bodies {
@@ -35,11 +36,7 @@ struct Shape<3> {
   double length = 0.0;                                // cylinder, along z
 };
 
-// A closed surface of triangles, counter-clockwise seen from outside.
-struct SurfaceMesh {
-  std::vector<Vec<3>> vertices;
-  std::vector<std::array<int, 3>> triangles;
-};
+using geometry::SurfaceMesh;
 
 // m^Dim (2D: m^3 per metre of depth).
 double volume(const Shape<2>& shape);

@@ -1,8 +1,8 @@
 #pragma once
 // A leak check: fluid particles that have gone through a wall. A fluid particle counts as inside
 // a wall when it lies deeper in the wall than the wall's first row of boundary particles (dp/2
-// behind the surface) and within the wall's layers: a tank's floor and sides, the solid side
-// of a polyline segment, or anywhere inside a block. 0 in a sound run.
+// behind the surface): within the layers of a tank's floor and sides or on the solid side of a
+// polyline segment, anywhere inside a block or a closed surface. 0 in a sound run.
 #include <array>
 #include <cmath>
 #include <cstddef>
@@ -47,6 +47,12 @@ bool inside_wall(const WallSpec<Dim>& wall, const std::array<bool, Dim>& periodi
   const double thickness = wall.layers * dp, first_row = 0.5 * dp;
   if (wall.tank) return inside_tank<Dim>(*wall.tank, periodic, thickness, first_row, x);
   if (wall.block) return inside_block<Dim>(*wall.block, first_row, x);
+  if constexpr (Dim == 3)
+    if (wall.solid) {
+      const auto& solid = *wall.solid;
+      if ((x.array() < solid.lower().array()).any() || (x.array() > solid.upper().array()).any()) return false;
+      return solid.signed_distance(x) < -first_row;
+    }
   if constexpr (Dim == 2)
     for (std::size_t i = 0; i + 1 < wall.polyline.size(); ++i) {
       const Vec<2> a = wall.polyline[i], along = wall.polyline[i + 1] - a;

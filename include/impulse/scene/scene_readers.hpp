@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "impulse/geometry/closed_surface.hpp"
 #include "impulse/scene/json_reader.hpp"
 #include "impulse/scene/options.hpp"
 #include "impulse/scene/settings.hpp"
@@ -13,6 +14,12 @@ namespace impulse::scene {
 // {"min": [x, y], "max": [x, y]} (in 3D [x, y, z]) with max > min.
 template <int Dim>
 Box<Dim> read_box(JsonObject& parent, const std::string& key);
+
+// A closed surface from an STL file: "stl": "path" or "stl": {"file": "path", "scale": s,
+// "translate": [x, y, z]} (the vertices scaled about the origin, then moved; defaults 1 and 0).
+// A relative path is relative to the scene file. Unreadable files and meshes that are not the
+// closed, outward surface of a solid are input errors naming the STL file.
+geometry::SharedSurface read_stl_surface(JsonObject& parent, const std::string& key);
 
 // {"name": number, ...}: constants a formula may use.
 std::map<std::string, double> read_constants(JsonObject c);

@@ -14,6 +14,7 @@
 #include "impulse/fluid/bonet_lok.hpp"
 #include "impulse/fluid/density_filter.hpp"
 #include "impulse/fluid/viscosity.hpp"
+#include "impulse/geometry/closed_surface.hpp"
 #include "impulse/kernels.hpp"
 #include "impulse/scene/expression.hpp"
 
@@ -44,6 +45,7 @@ struct FluidRegion {
   std::optional<Box<Dim>> box;  // a box, a circle or a polygon (2D)
   std::optional<Circle<Dim>> circle;
   std::vector<Vec<Dim>> polygon;
+  geometry::SharedSurface surface;  // or, in 3D, the inside of a closed surface (an STL file)
   Vec<Dim> velocity = Vec<Dim>::Zero();                         // initial velocity, m/s, where no formula is given
   std::array<scene::SharedExpression, Dim> velocity_formula{};  // of x, y: replaces a component
   scene::SharedExpression pressure_formula;                     // initial pressure of x, y (Pa); none: hydrostatic
@@ -55,6 +57,7 @@ struct WallSpec {
   std::optional<Box<Dim>> tank;    // bottom and side walls around this box (open top)
   std::optional<Box<Dim>> block;   // or a solid box (an obstacle): layers inside its faces
   std::vector<Vec<Dim>> polyline;  // or a polyline, e.g. a slope
+  geometry::SharedSurface solid;   // or, in 3D, a solid bounded by a closed surface (an STL file)
   bool solid_on_right = true;      // polyline: side of the travel direction the layers go
   int layers = 3;
 };
