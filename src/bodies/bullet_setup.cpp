@@ -26,6 +26,8 @@ std::unique_ptr<BulletWorld<Dim>> make_bullet_world(const Settings<Dim>& setting
     else if constexpr (Dim == 2)
       slabs = polyline_slabs(wall.polyline, wall.solid_on_right, thickness);
     for (const auto& slab : slabs) bullet->add_static_box(slab.centre, slab.angle, slab.half_size);
+    if constexpr (Dim == 3)
+      if (wall.solid) bullet->add_static_mesh(wall.solid->mesh());
   }
   for (std::size_t b = 0; b < bodies.size(); ++b)
     if (const auto* coupled = std::get_if<Coupled<Dim>>(&bodies[b].motion))

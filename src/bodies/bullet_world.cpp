@@ -1,6 +1,7 @@
 // The adapter to Bullet: the only file that sees bt* types.
 #include "impulse/bodies/bullet_world.hpp"
 
+#include <BulletCollision/CollisionDispatch/btInternalEdgeUtility.h>
 #include <btBulletDynamicsCommon.h>
 
 #include <algorithm>
@@ -95,8 +96,27 @@ std::unique_ptr<btCollisionShape> collision_shape(const Shape<3>& shape, double 
       cylinder->setMargin(std::min(margin, 0.5 * std::min(radius, half_length)));
       return cylinder;
     }
+    case Shape<3>::Type::mesh: {  // its convex hull, rounded out by the offset as a 2D polygon's
+      const Vec<3> c = centroid(shape);
+      auto hull = std::make_unique<btConvexHullShape>();
+      for (const auto& v : shape.surface->mesh().vertices) hull->addPoint(bt<3>(Vec<3>(v - c)), false);
+      hull->recalcLocalAabb();
+      hull->setMargin(std::max(margin, offset));
+      return hull;
+    }
   }
   return nullptr;
+}
+
+// Bullet's contact callback (one per process): for a contact with a static triangle mesh, the
+// normal its internal-edge map gives.
+bool adjust_mesh_contact(btManifoldPoint& point, const btCollisionObjectWrapper* a, int part_a, int index_a,
+                         const btCollisionObjectWrapper* b, int part_b, int index_b) {
+  if (a->getCollisionObject()->getCollisionShape()->getShapeType() == TRIANGLE_MESH_SHAPE_PROXYTYPE)
+    btAdjustInternalEdgeContacts(point, a, b, part_a, index_a);
+  else
+    btAdjustInternalEdgeContacts(point, b, a, part_b, index_b);
+  return true;
 }
 
 // Bullet's local inertia: the principal moments (2D: I_zz on every axis; only z turns).
@@ -112,6 +132,8 @@ struct BulletWorld<Dim>::Impl {
   btDbvtBroadphase broadphase;
   btSequentialImpulseConstraintSolver solver;
   btDiscreteDynamicsWorld world{&dispatcher, &broadphase, &solver, &configuration};
+  std::vector<std::unique_ptr<btTriangleInfoMap>> edge_maps;
+  std::vector<std::unique_ptr<btTriangleMesh>> meshes;  // the static meshes' triangles, under their shapes
   std::vector<std::unique_ptr<btCollisionShape>> shapes;
   std::vector<std::unique_ptr<btMotionState>> motion_states;
   std::vector<std::unique_ptr<btRigidBody>> fixed;
@@ -166,6 +188,37 @@ void BulletWorld<Dim>::add_static_box(const Vec<Dim>& centre, double angle, cons
   info.m_restitution = 0.0;
   auto body = std::make_unique<btRigidBody>(info);
   impl_->world.addRigidBody(body.get());
+  impl_->shapes.push_back(std::move(shape));
+  impl_->fixed.push_back(std::move(body));
+}
+
+template <int Dim>
+void BulletWorld<Dim>::add_static_mesh(const SurfaceMesh& mesh) {
+  // Bullet's triangles collide well with a margin as small as the collision margin, and badly
+  // with one as large as the contact offset (docs/validation.md, "Walls from STL files"): the
+  // mesh moves out by the rest of the offset, and the triangles keep the small margin.
+  const SurfaceMesh moved = geometry::offset_mesh(mesh, std::max(0.0, impl_->offset - impl_->margin));
+  auto triangles = std::make_unique<btTriangleMesh>();
+  for (const auto& t : moved.triangles)
+    triangles->addTriangle(bt<3>(moved.vertices[static_cast<std::size_t>(t[0])]),
+                           bt<3>(moved.vertices[static_cast<std::size_t>(t[1])]),
+                           bt<3>(moved.vertices[static_cast<std::size_t>(t[2])]));
+  auto shape = std::make_unique<btBvhTriangleMeshShape>(triangles.get(), true);
+  shape->setMargin(std::min(impl_->margin, impl_->offset));
+  // Contacts at the edges between triangles of one flat face take the face's normal, so a body
+  // sliding over an edge is not kicked (Bullet's internal-edge utility).
+  auto edges = std::make_unique<btTriangleInfoMap>();
+  btGenerateInternalEdgeInfo(shape.get(), edges.get());
+  btRigidBody::btRigidBodyConstructionInfo info(0.0, nullptr, shape.get());
+  info.m_startWorldTransform.setIdentity();
+  info.m_friction = 1.0;
+  info.m_restitution = 0.0;
+  auto body = std::make_unique<btRigidBody>(info);
+  body->setCollisionFlags(body->getCollisionFlags() | btCollisionObject::CF_CUSTOM_MATERIAL_CALLBACK);
+  gContactAddedCallback = adjust_mesh_contact;
+  impl_->world.addRigidBody(body.get());
+  impl_->edge_maps.push_back(std::move(edges));
+  impl_->meshes.push_back(std::move(triangles));
   impl_->shapes.push_back(std::move(shape));
   impl_->fixed.push_back(std::move(body));
 }

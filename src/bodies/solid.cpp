@@ -1,4 +1,4 @@
-// 3D body shapes: a box, a sphere, a cylinder with its axis along z.
+// 3D body shapes: a box, a sphere, a cylinder with its axis along z, a closed surface (mesh).
 #include <algorithm>
 #include <cmath>
 
@@ -40,11 +40,22 @@ double volume(const Shape3& s) {
       return 4.0 / 3.0 * pi * s.radius * s.radius * s.radius;
     case Shape3::Type::cylinder:
       return pi * s.radius * s.radius * s.length;
+    case Shape3::Type::mesh:
+      return geometry::enclosed_volume(s.surface->mesh());
   }
   return 0.0;
 }
 
-Vec<3> centroid(const Shape3& s) { return s.type == Shape3::Type::box ? Vec<3>(0.5 * (s.min + s.max)) : s.center; }
+Vec<3> centroid(const Shape3& s) {
+  switch (s.type) {
+    case Shape3::Type::box:
+      return 0.5 * (s.min + s.max);
+    case Shape3::Type::mesh:
+      return geometry::enclosed_centroid(s.surface->mesh());
+    default:
+      return s.center;
+  }
+}
 
 Vec<3> inertia_per_mass(const Shape3& s) {
   switch (s.type) {
@@ -58,8 +69,26 @@ Vec<3> inertia_per_mass(const Shape3& s) {
       const double across = (3.0 * s.radius * s.radius + s.length * s.length) / 12.0;
       return Vec<3>(across, across, 0.5 * s.radius * s.radius);
     }
+    case Shape3::Type::mesh:
+      return geometry::enclosed_inertia_per_mass(s.surface->mesh()).diagonal();
   }
   return Vec<3>::Zero();
+}
+
+bool is_convex(const Shape3& s) {
+  if (s.type != Shape3::Type::mesh) return true;
+  // Convex: every vertex on the inner side of every triangle's plane (to round-off of the size).
+  const auto& mesh = s.surface->mesh();
+  const double tolerance = 1e-9 * (s.surface->upper() - s.surface->lower()).norm();
+  for (const auto& t : mesh.triangles) {
+    const Vec<3>& a = mesh.vertices[static_cast<std::size_t>(t[0])];
+    const Vec<3> normal = (mesh.vertices[static_cast<std::size_t>(t[1])] - a)
+                              .cross(mesh.vertices[static_cast<std::size_t>(t[2])] - a)
+                              .normalized();
+    for (const auto& v : mesh.vertices)
+      if (normal.dot(v - a) > tolerance) return false;
+  }
+  return true;
 }
 
 bool contains(const Shape3& s, const Vec<3>& x) {
@@ -70,11 +99,15 @@ bool contains(const Shape3& s, const Vec<3>& x) {
       return (x - s.center).norm() <= s.radius;
     case Shape3::Type::cylinder:
       return radial_distance(s, x) <= s.radius && std::abs(x.z() - s.center.z()) <= half_length(s);
+    case Shape3::Type::mesh:
+      return (x.array() >= s.surface->lower().array()).all() && (x.array() <= s.surface->upper().array()).all() &&
+             s.surface->contains(x);
   }
   return false;
 }
 
 double depth_inside(const Shape3& s, const Vec<3>& x) {
+  if (s.type == Shape3::Type::mesh) return std::max(0.0, -s.surface->signed_distance(x));
   if (!contains(s, x)) return 0.0;
   switch (s.type) {
     case Shape3::Type::box:
@@ -83,11 +116,14 @@ double depth_inside(const Shape3& s, const Vec<3>& x) {
       return s.radius - (x - s.center).norm();
     case Shape3::Type::cylinder:
       return std::min(s.radius - radial_distance(s, x), half_length(s) - std::abs(x.z() - s.center.z()));
+    case Shape3::Type::mesh:
+      break;
   }
   return 0.0;
 }
 
 double distance_to_surface(const Shape3& s, const Vec<3>& x) {
+  if (s.type == Shape3::Type::mesh) return std::abs(s.surface->signed_distance(x));
   if (contains(s, x)) return depth_inside(s, x);
   switch (s.type) {
     case Shape3::Type::box:
@@ -99,11 +135,14 @@ double distance_to_surface(const Shape3& s, const Vec<3>& x) {
       const double along = std::max(0.0, std::abs(x.z() - s.center.z()) - half_length(s));
       return std::hypot(across, along);
     }
+    case Shape3::Type::mesh:
+      break;
   }
   return 0.0;
 }
 
 SurfaceMesh surface(const Shape3& s, double dp) {
+  if (s.type == Shape3::Type::mesh) return s.surface->mesh();
   SurfaceMesh mesh;
   auto& v = mesh.vertices;
   auto& t = mesh.triangles;
@@ -164,6 +203,8 @@ SurfaceMesh surface(const Shape3& s, double dp) {
       }
       break;
     }
+    case Shape3::Type::mesh:
+      break;
   }
   orient_outward(mesh, centroid(s));
   return mesh;
@@ -227,6 +268,19 @@ std::vector<Vec<3>> body_points(const Shape3& s, int layers, double dp) {
           }
         }
       }
+      break;
+    }
+    case Shape3::Type::mesh: {
+      const geometry::ClosedSurface& surface = *s.surface;
+      std::array<int, 3> first{}, last{};
+      for (int d = 0; d < 3; ++d)
+        last[d] = std::max(0, static_cast<int>(std::ceil((surface.upper()[d] - surface.lower()[d]) / dp)) - 1);
+      auto index = first;
+      do {
+        const Vec<3> x = surface.lower() + (Vec<3>(index[0], index[1], index[2]).array() + 0.5).matrix() * dp;
+        const double distance = surface.signed_distance(x);
+        if (distance < 0.0 && distance >= -layers * dp) points.push_back(x);
+      } while (next_index(index, first, last));
       break;
     }
   }

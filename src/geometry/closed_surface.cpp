@@ -12,6 +12,7 @@
 #include <vtkSmartPointer.h>
 
 #include <Eigen/Geometry>
+#include <Eigen/QR>
 #include <cctype>
 #include <cstdint>
 #include <fstream>
@@ -66,6 +67,33 @@ Mat<3> enclosed_inertia_per_mass(const SurfaceMesh& mesh) {
   const Vec<3> centre = enclosed_centroid(mesh);
   const Mat<3> about_centre = second / volume - centre * centre.transpose();
   return about_centre.trace() * Mat<3>::Identity() - about_centre;
+}
+
+SurfaceMesh offset_mesh(const SurfaceMesh& mesh, double distance) {
+  // The distinct unit normals of the faces around each vertex.
+  std::vector<std::vector<Vec<3>>> normals(mesh.vertices.size());
+  for (const auto& t : mesh.triangles) {
+    const Vec<3>& a = mesh.vertices[static_cast<std::size_t>(t[0])];
+    const Vec<3> n = (mesh.vertices[static_cast<std::size_t>(t[1])] - a)
+                         .cross(mesh.vertices[static_cast<std::size_t>(t[2])] - a)
+                         .normalized();
+    for (const int v : t) {
+      auto& around = normals[static_cast<std::size_t>(v)];
+      bool seen = false;
+      for (const auto& m : around) seen = seen || m.dot(n) > 1.0 - 1e-12;
+      if (!seen) around.push_back(n);
+    }
+  }
+  SurfaceMesh out = mesh;
+  for (std::size_t v = 0; v < mesh.vertices.size(); ++v) {
+    // The smallest move s with n_f . s = distance for every face f (least squares, least norm).
+    const auto& around = normals[v];
+    Eigen::MatrixXd planes(static_cast<Eigen::Index>(around.size()), 3);
+    for (std::size_t f = 0; f < around.size(); ++f) planes.row(static_cast<Eigen::Index>(f)) = around[f].transpose();
+    const Eigen::VectorXd target = Eigen::VectorXd::Constant(planes.rows(), distance);
+    out.vertices[v] += Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd>(planes).solve(target);
+  }
+  return out;
 }
 
 std::string mesh_defects(const SurfaceMesh& mesh) {

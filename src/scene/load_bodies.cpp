@@ -42,11 +42,17 @@ void check_extent(JsonObject& o, const Settings<Dim>& s, const Shape<Dim>& shape
 }
 
 Shape<3> read_shape(JsonObject& o, const Settings<3>& s) {
-  if (int(o.has("box")) + int(o.has("sphere")) + int(o.has("cylinder")) != 1)
-    throw InputError(
-        s.file, o.path(),
-        "expected exactly one of \"box\", \"sphere\" or \"cylinder\" (its axis along z), found " + describe(o.raw()));
+  if (int(o.has("box")) + int(o.has("sphere")) + int(o.has("cylinder")) + int(o.has("stl")) != 1)
+    throw InputError(s.file, o.path(),
+                     "expected exactly one of \"box\", \"sphere\", \"cylinder\" (its axis along z) or \"stl\", found " +
+                         describe(o.raw()));
   Shape<3> shape;
+  if (o.has("stl")) {
+    shape.type = Shape<3>::Type::mesh;
+    shape.surface = read_stl_surface(o, "stl");
+    check_extent<3>(o, s, shape, {shape.surface->lower(), shape.surface->upper()});
+    return shape;
+  }
   if (o.has("box")) {
     const Box<3> box = read_box<3>(o, "box");
     shape.type = Shape<3>::Type::box;
@@ -222,7 +228,22 @@ bodies::Coupled<Dim> read_coupled(JsonObject& o, JsonObject& m, const Shape<Dim>
     c.slide_direction = d.normalized();
   }
   if (!bodies::is_convex(shape))
-    throw InputError(s.file, o.path_of("polygon"), "a coupled body must be convex (Bullet collides convex shapes)");
+    throw InputError(s.file, o.path_of(Dim == 2 ? "polygon" : "stl"),
+                     "a coupled body must be convex (Bullet collides convex shapes)");
+  if constexpr (Dim == 3)
+    if (shape.type == Shape<3>::Type::mesh && c.rotation && !c.slide_direction) {
+      // The bodies turn about principal axes that are the scene's at t = 0.
+      const Mat<3> inertia = geometry::enclosed_inertia_per_mass(shape.surface->mesh());
+      const Mat<3> products = inertia - Mat<3>(inertia.diagonal().asDiagonal());
+      if (products.cwiseAbs().maxCoeff() > 1e-6 * inertia.trace())
+        throw InputError(s.file, o.path_of("stl"),
+                         "a coupled body that turns needs the scene's axes as its principal axes of inertia, and this "
+                         "mesh's products of inertia are not zero (largest " +
+                             std::to_string(products.cwiseAbs().maxCoeff()) + " m^2 per kg against moments of " +
+                             std::to_string(inertia.diagonal().minCoeff()) + " to " +
+                             std::to_string(inertia.diagonal().maxCoeff()) +
+                             "): turn the mesh to its principal axes, or set \"rotation\" false");
+    }
   return c;
 }
 

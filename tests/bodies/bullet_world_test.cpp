@@ -6,6 +6,9 @@
 
 #include <cmath>
 #include <cstdio>
+#include <memory>
+
+#include "../geometry/stl_files.hpp"
 
 using namespace impulse;
 using namespace impulse::bodies;
@@ -195,6 +198,44 @@ TEST(BulletWorld3d, SphereRestsOnTankFloor) {
   EXPECT_NEAR(world.state(body).centre.y(), 0.05 + 2.0 * offset, 1e-3);
   EXPECT_NEAR(world.state(body).centre.x(), 0.5, 1e-9);
   EXPECT_NEAR(world.state(body).velocity.norm(), 0.0, 1e-3);
+}
+
+// The 2D slope test in 3D with meshes: a block given as a mesh (its convex hull in Bullet) on a
+// slope given as a static triangle mesh slides with a = g (sin theta - mu cos theta), its
+// contact surface (the offset, on the hull and on the triangles) on the slope's.
+TEST(BulletWorld3d, MeshBlockOnMeshSlopeSlidesWithCoulombFriction) {
+  const double g = 9.81, mu = 0.3, theta = pi / 4.0, dt = 1e-3, offset = 0.005, height = 0.05;
+  BulletWorld<3> world(Vec<3>(0.0, -g, 0.0), 1e-3, offset);
+  // The solid below y = 2 - x, 2 m deep along z.
+  world.add_static_mesh(test_stl::prism_mesh({{-1.0, -1.5}, {3.0, -1.5}, {3.0, -1.0}, {-1.0, 3.0}}, -1.0, 1.0));
+  const Vec<3> normal(std::sin(theta), std::cos(theta), 0.0), down(std::cos(theta), -std::sin(theta), 0.0);
+  const Vec<3> on_slope(0.5, 1.5, 0.0), centre = on_slope + (0.5 * height + 2.0 * offset) * normal;
+  // A 0.2 x 0.05 x 0.2 m block turned to lie on the slope.
+  geometry::SurfaceMesh block = test_stl::box_mesh(Vec<3>(-0.1, -0.5 * height, -0.1), Vec<3>(0.1, 0.5 * height, 0.1));
+  const Mat<3> turn = Eigen::AngleAxisd(-theta, Vec<3>::UnitZ()).toRotationMatrix();
+  for (auto& v : block.vertices) v = centre + turn * v;
+  Shape<3> shape;
+  shape.type = Shape<3>::Type::mesh;
+  shape.surface = std::make_shared<const geometry::ClosedSurface>(block);
+  ASSERT_TRUE(centroid(shape).isApprox(centre, 1e-12));
+  BodyState<3> start;
+  start.centre = centre;
+  Coupled<3> c = properties_3d(2.0, Vec<3>::Constant(2.0 * 0.01));
+  c.friction = mu;
+  c.rotation = false;
+  const int body = world.add_body(shape, start, c);
+  EXPECT_LT(world.deepest_overlap(body), 1e-6);
+  double speed_early = 0.0;
+  for (int n = 1; n <= 400; ++n) {
+    world.step(dt);
+    if (n == 100) speed_early = world.state(body).velocity.dot(down);
+  }
+  const double acceleration = (world.state(body).velocity.dot(down) - speed_early) / (300 * dt);
+  const double expected = g * (std::sin(theta) - mu * std::cos(theta));
+  std::printf("mesh on mesh slope: a = %.6f m/s^2, g (sin - mu cos) = %.6f m/s^2\n", acceleration, expected);
+  EXPECT_NEAR(acceleration / expected, 1.0, 0.01);
+  EXPECT_NEAR((world.state(body).centre - on_slope).dot(normal), 0.5 * height + 2.0 * offset, 2e-3);
+  EXPECT_NEAR(world.state(body).centre.z(), 0.0, 1e-9);
 }
 
 // A slider along a direction d: under gravity alone the body moves along d with a = g . d (the

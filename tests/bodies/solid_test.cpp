@@ -6,6 +6,8 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <memory>
+#include <algorithm>
 
 #include "impulse/bodies/shape.hpp"
 
@@ -120,4 +122,65 @@ TEST(Solid, BoundaryParticlesFillTheirLayersWithoutCrowding) {
   std::size_t outer = 0;
   for (const auto& x : body_points(sphere, layers, dp)) outer += std::abs((x - sphere.center).norm() - r) < 1e-12;
   EXPECT_EQ(outer, static_cast<std::size_t>(std::round(4.0 * pi * r * r / (dp * dp))));
+}
+
+// A body given as a closed mesh: the mesh of the box shape makes the same body as the box,
+// point for point (the box's lattice fits it, and the mesh's lattice is anchored at its corner).
+TEST(Solid, MeshOfABoxIsTheBox) {
+  const Shape<3> b = box();
+  Shape<3> mesh;
+  mesh.type = Shape<3>::Type::mesh;
+  mesh.surface = std::make_shared<const geometry::ClosedSurface>(surface(b, 0.01));
+  EXPECT_NEAR(volume(mesh), volume(b), 1e-15);
+  EXPECT_TRUE(centroid(mesh).isApprox(centroid(b), 1e-14));
+  EXPECT_TRUE(inertia_per_mass(mesh).isApprox(inertia_per_mass(b), 1e-13));
+  EXPECT_TRUE(is_convex(mesh));
+  const double dp = 0.01;
+  auto sorted = [](std::vector<Vec<3>> points) {
+    std::sort(points.begin(), points.end(), [](const Vec<3>& p, const Vec<3>& q) {
+      return std::lexicographical_compare(p.data(), p.data() + 3, q.data(), q.data() + 3);
+    });
+    return points;
+  };
+  const auto expected = sorted(body_points(b, 3, dp)), points = sorted(body_points(mesh, 3, dp));
+  ASSERT_EQ(points.size(), expected.size());
+  for (std::size_t i = 0; i < points.size(); ++i) ASSERT_LT((points[i] - expected[i]).norm(), 1e-12);
+  for (double x = 0.05; x < 0.4; x += 0.031)
+    for (double y = 0.15; y < 0.6; y += 0.029)
+      for (double z = 0.25; z < 0.8; z += 0.037) {
+        const Vec<3> p(x, y, z);
+        EXPECT_EQ(contains(mesh, p), contains(b, p)) << p.transpose();
+        EXPECT_NEAR(depth_inside(mesh, p), depth_inside(b, p), 1e-12) << p.transpose();
+        EXPECT_NEAR(distance_to_surface(mesh, p), distance_to_surface(b, p), 1e-12) << p.transpose();
+      }
+  EXPECT_EQ(surface(mesh, dp).triangles.size(), 12u);
+}
+
+// An L-shaped prism is not convex; its mass properties are the sum of its two boxes'.
+TEST(Solid, NonConvexMeshIsSaidSo) {
+  Shape<3> l;
+  l.type = Shape<3>::Type::mesh;
+  geometry::SurfaceMesh mesh;
+  const std::vector<Vec<2>> outline{{0, 0}, {0.3, 0}, {0.3, 0.1}, {0.1, 0.1}, {0.1, 0.3}, {0, 0.3}};
+  // Extruded 0.2 m along z; caps fanned from the concave corner (3), which sees every vertex.
+  const int n = static_cast<int>(outline.size());
+  for (const double z : {0.0, 0.2})
+    for (const auto& p : outline) mesh.vertices.emplace_back(p.x(), p.y(), z);
+  for (int i = 0; i < n; ++i) {
+    const int j = (i + 1) % n;
+    mesh.triangles.push_back({i, j, n + j});
+    mesh.triangles.push_back({i, n + j, n + i});
+  }
+  for (int k = 0; k < n; ++k) {
+    const int a = (3 + k) % n, b = (3 + k + 1) % n;
+    if (a == 3 || b == 3) continue;
+    mesh.triangles.push_back({3, b, a});
+    mesh.triangles.push_back({n + 3, n + a, n + b});
+  }
+  ASSERT_EQ(geometry::mesh_defects(mesh), "");
+  l.surface = std::make_shared<const geometry::ClosedSurface>(mesh);
+  EXPECT_FALSE(is_convex(l));
+  EXPECT_NEAR(volume(l), (0.3 * 0.1 + 0.1 * 0.2) * 0.2, 1e-15);
+  EXPECT_TRUE(centroid(l).isApprox(Vec<3>((0.03 * 0.15 + 0.02 * 0.05) / 0.05, (0.03 * 0.05 + 0.02 * 0.2) / 0.05, 0.1),
+                                   1e-13));
 }

@@ -48,6 +48,27 @@ TEST(ClosedSurface, TurnedBoxInertiaTensorIsTheRotatedDiagonal) {
   EXPECT_TRUE(geometry::enclosed_centroid(box).isApprox(R * 0.5 * (lo + hi), 1e-14));
 }
 
+// Moving every face out by d: a box becomes the box d larger on every side; a slanted prism
+// (three planes at each corner) has every face plane d out from the original one.
+TEST(ClosedSurface, OffsetMeshMovesEveryFaceOut) {
+  const double d = 0.01;
+  const SurfaceMesh box = geometry::offset_mesh(test_stl::box_mesh(lo, hi), d);
+  const SurfaceMesh larger = test_stl::box_mesh(lo.array() - d, hi.array() + d);
+  ASSERT_EQ(box.vertices.size(), larger.vertices.size());
+  for (std::size_t v = 0; v < box.vertices.size(); ++v)
+    EXPECT_LT((box.vertices[v] - larger.vertices[v]).norm(), 1e-15) << box.vertices[v].transpose();
+  const SurfaceMesh prism = test_stl::prism_mesh({{-1.0, -1.5}, {3.0, -1.5}, {3.0, -1.0}, {-1.0, 3.0}}, -1.0, 1.0);
+  const SurfaceMesh moved = geometry::offset_mesh(prism, d);
+  for (std::size_t f = 0; f < prism.triangles.size(); ++f) {
+    const auto& t = prism.triangles[f];
+    const Vec<3>& a = prism.vertices[static_cast<std::size_t>(t[0])];
+    const Vec<3> n = (prism.vertices[static_cast<std::size_t>(t[1])] - a)
+                         .cross(prism.vertices[static_cast<std::size_t>(t[2])] - a)
+                         .normalized();
+    for (const int v : t) EXPECT_NEAR(n.dot(moved.vertices[static_cast<std::size_t>(v)] - a), d, 1e-14);
+  }
+}
+
 TEST(ClosedSurface, DefectsAreNamed) {
   const SurfaceMesh box = test_stl::box_mesh(lo, hi);
   EXPECT_EQ(geometry::mesh_defects(box), "");

@@ -359,6 +359,34 @@ TEST(Scene3d, StlErrorsNameTheFileAndTheKey) {
       << error_of(flat);
 }
 
+// A body from an STL file: a coupled body that turns needs its principal axes along the scene's.
+TEST(Scene3d, StlBodiesTakeTheirMassPropertiesFromTheMesh) {
+  auto error_of_3d = [](const json& scene) {
+    try {
+      parse_scene<3>(scene, "test.json");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("(no error)");
+  };
+  geometry::SurfaceMesh turned = test_stl::box_mesh(Vec<3>(-0.05, -0.03, -0.04), Vec<3>(0.05, 0.03, 0.04));
+  const Mat<3> R = Eigen::AngleAxisd(0.3, Vec<3>::UnitZ()).toRotationMatrix();
+  for (auto& v : turned.vertices) v = Vec<3>(0.5, 0.5, 0.1) + R * v;
+  json scene = minimal_scene_3d();
+  scene["bodies"] = {{{"name", "block"}, {"stl", stl_file("turned_block.stl", turned)},
+                      {"motion", {{"type", "coupled"}, {"density", 500}}}}};
+  EXPECT_EQ(error_of_3d(scene).find("test.json: /bodies/0/stl: a coupled body that turns needs the scene's axes as "
+                                    "its principal axes of inertia"),
+            0u)
+      << error_of_3d(scene);
+  scene["bodies"][0]["motion"]["rotation"] = false;
+  const auto s = parse_scene<3>(scene, "test.json");
+  const auto& coupled = std::get<bodies::Coupled<3>>(s.bodies[0].motion);
+  // STL files hold single-precision coordinates: relative errors of a few 1e-7.
+  EXPECT_NEAR(coupled.mass / (500.0 * 0.1 * 0.06 * 0.08), 1.0, 1e-6);
+  EXPECT_TRUE(bodies::centroid(s.bodies[0].shape).isApprox(Vec<3>(0.5, 0.5, 0.1), 1e-6));
+}
+
 TEST(Scene3d, TwoDimensionalKeysAreRefusedWithAMessage) {
   auto error_of_3d = [](const json& scene) {
     try {
@@ -377,8 +405,8 @@ TEST(Scene3d, TwoDimensionalKeysAreRefusedWithAMessage) {
   scene = minimal_scene_3d();
   scene["bodies"] = json::parse(R"([{"name": "ball", "circle": {"center": [0.5, 0.5], "radius": 0.05}}])");
   EXPECT_EQ(error_of_3d(scene),
-            "test.json: /bodies/0: expected exactly one of \"box\", \"sphere\" or \"cylinder\" (its axis along z), "
-            "found the object {\"circle\":{\"center\":[0.5,0.5],\"radius\":0.05},\"name\":\"ball\"}");
+            "test.json: /bodies/0: expected exactly one of \"box\", \"sphere\", \"cylinder\" (its axis along z) or "
+            "\"stl\", found the object {\"circle\":{\"center\":[0.5,0.5],\"radius\":0.05},\"name\":\"ball\"}");
   scene["bodies"] = json::parse(
       R"([{"name": "ball", "sphere": {"center": [0.5, 0.5, 0.1], "radius": 0.05}, "motion": {"type": "table"}}])");
   EXPECT_EQ(error_of_3d(scene),

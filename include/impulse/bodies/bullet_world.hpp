@@ -30,6 +30,9 @@ class BulletWorld {
   // A fixed box, e.g. a slab of wall: centre, angle (rad, about z), half sizes. Its friction
   // coefficient is 1, so a body's own coefficient is the one that acts against walls.
   void add_static_box(const Vec<Dim>& centre, double angle, const Vec<Dim>& half_size);
+  // A fixed triangle mesh (3D), e.g. a slope from an STL file; friction 1 as a box's. Its contact
+  // surface lies the contact offset out from each triangle, on both sides.
+  void add_static_mesh(const SurfaceMesh& mesh);
 
   // A dynamic body of this shape (world coordinates at t = 0; convex), in `state`. Returns
   // its index. A body with a slide direction is joined to the world by a joint that lets it

@@ -1,7 +1,7 @@
 #pragma once
 // The shape of a rigid body, its mass properties, its surface, and the boundary particles that
 // represent it in the fluid. 2D: a box, a circle or a polygon (src/bodies/shape.cpp). 3D: a box, a
-// sphere or a cylinder along z (src/bodies/solid.cpp).
+// sphere, a cylinder along z or a closed surface from an STL file (src/bodies/solid.cpp).
 #include <array>
 #include <vector>
 
@@ -28,12 +28,13 @@ struct Shape<2> {
 
 template <>
 struct Shape<3> {
-  enum class Type { box, sphere, cylinder };
+  enum class Type { box, sphere, cylinder, mesh };
   Type type = Type::box;
   Vec<3> min = Vec<3>::Zero(), max = Vec<3>::Zero();  // box
   Vec<3> center = Vec<3>::Zero();                     // sphere, cylinder
   double radius = 0.0;                                // sphere, cylinder
   double length = 0.0;                                // cylinder, along z
+  geometry::SharedSurface surface;                    // mesh: a closed surface (an STL file)
 };
 
 using geometry::SurfaceMesh;
@@ -44,7 +45,9 @@ double volume(const Shape<3>& shape);
 Point centroid(const Shape<2>& shape);
 Vec<3> centroid(const Shape<3>& shape);
 // The principal moments of inertia about the centroid per unit mass, m^2 (uniform density):
-// I_zz / m in 2D, the moments about the x, y, z axes through the centroid in 3D.
+// I_zz / m in 2D, the moments about the x, y, z axes through the centroid in 3D (for a mesh, the
+// diagonal of its inertia tensor: principal moments when its products of inertia vanish, which
+// the loader requires of a coupled mesh that turns).
 double inertia_per_mass(const Shape<2>& shape);
 Vec<3> inertia_per_mass(const Shape<3>& shape);
 bool contains(const Shape<2>& shape, const Point& x);
@@ -56,7 +59,7 @@ double depth_inside(const Shape<3>& shape, const Vec<3>& x);
 double distance_to_surface(const Shape<2>& shape, const Point& x);
 double distance_to_surface(const Shape<3>& shape, const Vec<3>& x);
 bool is_convex(const Shape<2>& shape);
-inline bool is_convex(const Shape<3>&) { return true; }
+bool is_convex(const Shape<3>& shape);
 
 // The closed outline (counter-clockwise vertices; a circle as a polygon with about one
 // vertex per dp, at least 32).
@@ -70,7 +73,8 @@ SurfaceMesh surface(const Shape<3>& shape, double dp);
 // polygons use rows parallel to each edge, spaced to fit it, thinned where rows of
 // neighbouring edges meet at a corner, with one more particle in each acute corner. Spheres
 // use shells at dp with about dp between particles (Fibonacci points); cylinders rings at dp on
-// slices dp apart, the end slices filled.
+// slices dp apart, the end slices filled. Meshes use the points of a lattice of spacing dp
+// anchored at the mesh's bounding box (cell centres) inside it and within `layers` dp of it.
 std::vector<Point> body_points(const Shape<2>& shape, int layers, double dp);
 std::vector<Vec<3>> body_points(const Shape<3>& shape, int layers, double dp);
 

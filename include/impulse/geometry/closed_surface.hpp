@@ -28,6 +28,11 @@ Vec<3> enclosed_centroid(const SurfaceMesh& mesh);
 // tetrahedron).
 Mat<3> enclosed_inertia_per_mass(const SurfaceMesh& mesh);
 
+// The mesh with every face moved `distance` (m) along its outward normal: each vertex goes to the
+// point whose distances to the moved planes of its faces are least in the least-squares sense
+// (exact where at most three distinct planes meet, as at a box's corners).
+SurfaceMesh offset_mesh(const SurfaceMesh& mesh, double distance);
+
 // What is wrong with the mesh as the surface of a solid, in words; empty if nothing.
 std::string mesh_defects(const SurfaceMesh& mesh);
 
