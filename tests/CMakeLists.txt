@@ -75,6 +75,7 @@ impulse_test(coupling_test unit bodies/coupling_test.cpp)
 impulse_test(motion_test unit bodies/motion_test.cpp)
 impulse_test(floating_bodies_test validation validation/floating_bodies_test.cpp)
 impulse_test(floating_bodies_3d_test validation validation/floating_bodies_3d_test.cpp)
+impulse_test(sliding_wedge_3d_test validation validation/sliding_wedge_3d_test.cpp)
 impulse_test(fluid_sampler_test unit diagnostics/fluid_sampler_test.cpp)
 impulse_test(impulsive_waves_test validation validation/impulsive_waves_test.cpp)
 

@@ -272,12 +272,15 @@ std::vector<Vec<3>> body_points(const Shape3& s, int layers, double dp) {
     }
     case Shape3::Type::mesh: {
       const geometry::ClosedSurface& surface = *s.surface;
-      std::array<int, 3> first{}, last{};
-      for (int d = 0; d < 3; ++d)
-        last[d] = std::max(0, static_cast<int>(std::ceil((surface.upper()[d] - surface.lower()[d]) / dp)) - 1);
+      std::array<long long, 3> first{}, last{};
+      for (int d = 0; d < 3; ++d) {
+        first[d] = static_cast<long long>(std::floor((surface.lower()[d] - s.lattice_origin[d]) / dp - 0.5));
+        last[d] = static_cast<long long>(std::ceil((surface.upper()[d] - s.lattice_origin[d]) / dp - 0.5));
+      }
       auto index = first;
       do {
-        const Vec<3> x = surface.lower() + (Vec<3>(index[0], index[1], index[2]).array() + 0.5).matrix() * dp;
+        const Vec<3> x = s.lattice_origin +
+                         (Vec<3>(static_cast<double>(index[0]), static_cast<double>(index[1]), static_cast<double>(index[2])).array() + 0.5).matrix() * dp;
         const double distance = surface.signed_distance(x);
         if (distance < 0.0 && distance >= -layers * dp) points.push_back(x);
       } while (next_index(index, first, last));

@@ -50,6 +50,7 @@ Shape<3> read_shape(JsonObject& o, const Settings<3>& s) {
   if (o.has("stl")) {
     shape.type = Shape<3>::Type::mesh;
     shape.surface = read_stl_surface(o, "stl");
+    shape.lattice_origin = s.domain.min;  // the fluid's lattice (scene/lattice.hpp)
     check_extent<3>(o, s, shape, {shape.surface->lower(), shape.surface->upper()});
     return shape;
   }

@@ -23,6 +23,17 @@ Shape<2> box(double width, double height) {
   return s;
 }
 
+// The mean acceleration along `down` from step 100 to step 400 (after the start has settled).
+template <int Dim>
+double sliding_acceleration(BulletWorld<Dim>& world, int body, const Vec<Dim>& down, double dt) {
+  double speed_early = 0.0;
+  for (int n = 1; n <= 400; ++n) {
+    world.step(dt);
+    if (n == 100) speed_early = world.state(body).velocity.dot(down);
+  }
+  return (world.state(body).velocity.dot(down) - speed_early) / (300 * dt);
+}
+
 Coupled<2> properties(double mass, double friction) {
   Coupled<2> c;
   c.mass = mass;
@@ -65,12 +76,7 @@ TEST(BulletWorld, BlockOnSlopeSlidesWithCoulombFriction) {
       world.add_body(box(0.2, height), BodyState<2>{on_slope + 0.5 * height * normal, -theta, Vec<2>::Zero(), 0.0},
                      properties(2.0, mu));
   const Vec<2> down(std::cos(theta), -std::sin(theta));
-  double speed_early = 0.0;
-  for (int n = 1; n <= 400; ++n) {
-    world.step(dt);
-    if (n == 100) speed_early = world.state(body).velocity.dot(down);
-  }
-  const double acceleration = (world.state(body).velocity.dot(down) - speed_early) / (300 * dt);
+  const double acceleration = sliding_acceleration(world, body, down, dt);
   const double expected = g * (std::sin(theta) - mu * std::cos(theta));
   std::printf("slope: a = %.6f m/s^2, g (sin - mu cos) = %.6f m/s^2\n", acceleration, expected);
   EXPECT_NEAR(acceleration / expected, 1.0, 0.01) << "measured " << acceleration << " m/s^2, expected " << expected;
@@ -225,12 +231,7 @@ TEST(BulletWorld3d, MeshBlockOnMeshSlopeSlidesWithCoulombFriction) {
   c.rotation = false;
   const int body = world.add_body(shape, start, c);
   EXPECT_LT(world.deepest_overlap(body), 1e-6);
-  double speed_early = 0.0;
-  for (int n = 1; n <= 400; ++n) {
-    world.step(dt);
-    if (n == 100) speed_early = world.state(body).velocity.dot(down);
-  }
-  const double acceleration = (world.state(body).velocity.dot(down) - speed_early) / (300 * dt);
+  const double acceleration = sliding_acceleration(world, body, down, dt);
   const double expected = g * (std::sin(theta) - mu * std::cos(theta));
   std::printf("mesh on mesh slope: a = %.6f m/s^2, g (sin - mu cos) = %.6f m/s^2\n", acceleration, expected);
   EXPECT_NEAR(acceleration / expected, 1.0, 0.01);

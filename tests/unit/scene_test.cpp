@@ -217,6 +217,15 @@ json minimal_scene_3d() {
   return scene;
 }
 
+std::string error_of_3d(const json& scene) {
+  try {
+    parse_scene<3>(scene, "test.json");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
 TEST(Scene3d, LatticeFillsTheBoxAndWallsSurroundIt) {
   const auto s = parse_scene<3>(minimal_scene_3d(), "test.json");
   EXPECT_DOUBLE_EQ(s.gravity.y(), -9.81);
@@ -325,14 +334,6 @@ TEST(Scene3d, StlWallAndFluidMakeTheBuiltInBoxesPoints) {
 }
 
 TEST(Scene3d, StlErrorsNameTheFileAndTheKey) {
-  auto error_of_3d = [](const json& scene) {
-    try {
-      parse_scene<3>(scene, "test.json");
-    } catch (const InputError& e) {
-      return std::string(e.what());
-    }
-    return std::string("(no error)");
-  };
   geometry::SurfaceMesh open = test_stl::box_mesh(Vec<3>(0.4, 0.0, 0.04), Vec<3>(0.6, 0.12, 0.16));
   open.triangles.pop_back();
   const std::string path = stl_file("open_block.stl", open);
@@ -361,14 +362,6 @@ TEST(Scene3d, StlErrorsNameTheFileAndTheKey) {
 
 // A body from an STL file: a coupled body that turns needs its principal axes along the scene's.
 TEST(Scene3d, StlBodiesTakeTheirMassPropertiesFromTheMesh) {
-  auto error_of_3d = [](const json& scene) {
-    try {
-      parse_scene<3>(scene, "test.json");
-    } catch (const InputError& e) {
-      return std::string(e.what());
-    }
-    return std::string("(no error)");
-  };
   geometry::SurfaceMesh turned = test_stl::box_mesh(Vec<3>(-0.05, -0.03, -0.04), Vec<3>(0.05, 0.03, 0.04));
   const Mat<3> R = Eigen::AngleAxisd(0.3, Vec<3>::UnitZ()).toRotationMatrix();
   for (auto& v : turned.vertices) v = Vec<3>(0.5, 0.5, 0.1) + R * v;
@@ -388,14 +381,6 @@ TEST(Scene3d, StlBodiesTakeTheirMassPropertiesFromTheMesh) {
 }
 
 TEST(Scene3d, TwoDimensionalKeysAreRefusedWithAMessage) {
-  auto error_of_3d = [](const json& scene) {
-    try {
-      parse_scene<3>(scene, "test.json");
-    } catch (const InputError& e) {
-      return std::string(e.what());
-    }
-    return std::string("(no error)");
-  };
   json scene = minimal_scene_3d();
   EXPECT_EQ(error_of_3d(scene), "(no error)");
   scene["walls"][0] = json::parse(R"({"polyline": [[0, 0], [1, 0]]})");

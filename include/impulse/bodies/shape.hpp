@@ -35,6 +35,7 @@ struct Shape<3> {
   double radius = 0.0;                                // sphere, cylinder
   double length = 0.0;                                // cylinder, along z
   geometry::SharedSurface surface;                    // mesh: a closed surface (an STL file)
+  Vec<3> lattice_origin = Vec<3>::Zero();             // mesh: a corner of its particles' lattice
 };
 
 using geometry::SurfaceMesh;
@@ -73,8 +74,9 @@ SurfaceMesh surface(const Shape<3>& shape, double dp);
 // polygons use rows parallel to each edge, spaced to fit it, thinned where rows of
 // neighbouring edges meet at a corner, with one more particle in each acute corner. Spheres
 // use shells at dp with about dp between particles (Fibonacci points); cylinders rings at dp on
-// slices dp apart, the end slices filled. Meshes use the points of a lattice of spacing dp
-// anchored at the mesh's bounding box (cell centres) inside it and within `layers` dp of it.
+// slices dp apart, the end slices filled. Meshes use the cell centres of a lattice of spacing dp
+// with a corner at `lattice_origin` (the loader sets the scene's, so that the body's particles
+// line up with the fluid's) inside the surface and within `layers` dp of it.
 std::vector<Point> body_points(const Shape<2>& shape, int layers, double dp);
 std::vector<Vec<3>> body_points(const Shape<3>& shape, int layers, double dp);
 

@@ -2,7 +2,8 @@
 // A leak check: fluid particles that have gone through a wall. A fluid particle counts as inside
 // a wall when it lies deeper in the wall than the wall's first row of boundary particles (dp/2
 // behind the surface): within the layers of a tank's floor and sides or on the solid side of a
-// polyline segment, anywhere inside a block or a closed surface. 0 in a sound run.
+// polyline segment, anywhere inside a block; for a closed surface (STL), whose first row lies
+// between 0 and dp inside, anywhere more than dp inside. 0 in a sound run.
 #include <array>
 #include <cmath>
 #include <cstddef>
@@ -51,7 +52,9 @@ bool inside_wall(const WallSpec<Dim>& wall, const std::array<bool, Dim>& periodi
     if (wall.solid) {
       const auto& solid = *wall.solid;
       if ((x.array() < solid.lower().array()).any() || (x.array() > solid.upper().array()).any()) return false;
-      return solid.signed_distance(x) < -first_row;
+      // Its first row lies between 0 and dp inside, as the surface meets the lattice: a particle
+      // more than dp in has passed it everywhere.
+      return solid.signed_distance(x) < -dp;
     }
   if constexpr (Dim == 2)
     for (std::size_t i = 0; i + 1 < wall.polyline.size(); ++i) {
