@@ -79,6 +79,40 @@ BodyState<Dim> rotation_state(const Body<Dim>& body, const RotationAbout<Dim>& l
   return s;
 }
 
+// The predictor's estimate for a hinged body: it turns about the hinge's axis a through the
+// pivot p under the torque there of the fluid's load and its weight, alpha = tau_p . a / I_p,
+// with I_p = a . (R I R^T) a + m |r_perp|^2 its moment of inertia about that axis (the
+// parallel-axis theorem; r = c - p, r_perp its part across a). Positions with the spin at the
+// start of the step, as for the other bodies.
+template <int Dim>
+BodyState<Dim> predicted_hinged_state(const Body<Dim>& body, const Coupled<Dim>& c, const Vec<Dim>& gravity,
+                                      double dt) {
+  const auto& hinge = *c.hinge;
+  const BodyState<Dim>& start = body.start;
+  const Vec<Dim> r = start.centre - hinge.pivot;
+  const Spin<Dim> torque = body.fluid_torque + cross<Dim>(r, Vec<Dim>(body.fluid_force + c.mass * gravity));
+  double along = 0.0, inertia = 0.0, spin = 0.0;
+  if constexpr (Dim == 2) {
+    along = torque;
+    inertia = c.inertia + c.mass * r.squaredNorm();
+    spin = start.angular_velocity;
+  } else {
+    const Vec<3>& a = hinge.axis;
+    const Mat<3> R = rotation(start.orientation);
+    const Vec<3> across = r - r.dot(a) * a;
+    along = torque.dot(a);
+    inertia = a.dot(R * c.inertia.asDiagonal() * R.transpose() * a) + c.mass * across.squaredNorm();
+    spin = start.angular_velocity.dot(a);
+  }
+  const Spin<Dim> omega = spin * hinge.axis;
+  BodyState<Dim> s = start;
+  s.orientation = turned(start.orientation, omega, dt);
+  s.centre = hinge.pivot + rotation(turned(unrotated<Dim>(), omega, dt)) * r;
+  s.angular_velocity = (spin + dt * along / inertia) * hinge.axis;
+  s.velocity = spin_cross(s.angular_velocity, Vec<Dim>(s.centre - hinge.pivot));
+  return s;
+}
+
 }  // namespace
 
 template <int Dim>
@@ -168,6 +202,7 @@ BodyState<Dim> prescribed_state(const Body<Dim>& body, double t0, double dt) {
 template <int Dim>
 BodyState<Dim> predicted_coupled_state(const Body<Dim>& body, const Vec<Dim>& gravity, double dt) {
   const auto& c = std::get<Coupled<Dim>>(body.motion);
+  if (c.hinge) return predicted_hinged_state(body, c, gravity, dt);
   BodyState<Dim> s = body.start;
   // Positions with the velocity at the start of the step, as the fluid's predictor does.
   s.centre += dt * body.start.velocity;

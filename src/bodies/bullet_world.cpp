@@ -140,6 +140,7 @@ struct BulletWorld<Dim>::Impl {
   std::vector<std::unique_ptr<btRigidBody>> bodies;
   std::vector<std::unique_ptr<btTypedConstraint>> constraints;  // sliders
   std::vector<btVector3> slide;                                 // a slider's direction per body; zero without one
+  std::vector<btVector3> hinge_pivot, hinge_axis;               // a hinge's, per body; a zero axis without one
   std::vector<double> angle;  // 2D, unwrapped (Bullet's rotation only knows it modulo 2 pi)
   double margin = 0.0;
   double offset = 0.0;
@@ -259,6 +260,19 @@ int BulletWorld<Dim>::add_body(const Shape<Dim>& shape, const BodyState<Dim>& st
     impl_->constraints.push_back(std::move(joint));
     impl_->slide.back() = x;
   }
+  impl_->hinge_pivot.push_back(btVector3(0.0, 0.0, 0.0));
+  impl_->hinge_axis.push_back(btVector3(0.0, 0.0, 0.0));
+  if (const auto& h = properties.hinge) {
+    // A hinge to the world: the pivot and the axis in the body's frame at its start pose.
+    const btTransform& start = body->getWorldTransform();
+    const btVector3 pivot = bt<Dim>(h->pivot), axis = bt_spin(h->axis).normalized();
+    auto joint =
+        std::make_unique<btHingeConstraint>(*body, start.inverse() * pivot, start.getBasis().transpose() * axis, false);
+    impl_->world.addConstraint(joint.get(), true);
+    impl_->constraints.push_back(std::move(joint));
+    impl_->hinge_pivot.back() = pivot;
+    impl_->hinge_axis.back() = axis;
+  }
   impl_->shapes.push_back(std::move(collision));
   impl_->motion_states.push_back(std::move(motion_state));
   impl_->bodies.push_back(std::move(body));
@@ -282,6 +296,8 @@ double BulletWorld<Dim>::deepest_overlap(int body) {
   const btRigidBody* target = impl_->bodies[static_cast<std::size_t>(body)].get();
   const btVector3 free_directions = target->getLinearFactor();
   const btVector3& slide = impl_->slide[static_cast<std::size_t>(body)];
+  const btVector3& pivot = impl_->hinge_pivot[static_cast<std::size_t>(body)];
+  const btVector3& axis = impl_->hinge_axis[static_cast<std::size_t>(body)];
   btDispatcher& dispatcher = *impl_->world.getDispatcher();
   double deepest = 0.0;
   for (int m = 0; m < dispatcher.getNumManifolds(); ++m) {
@@ -290,9 +306,14 @@ double BulletWorld<Dim>::deepest_overlap(int body) {
     for (int p = 0; p < manifold.getNumContacts(); ++p) {
       const btManifoldPoint& point = manifold.getContactPoint(p);
       // Only the part along a direction the body may move in: a box on vertical rails may
-      // touch the wall it slides along.
-      const double along_free = slide.isZero() ? (point.m_normalWorldOnB * free_directions).length()
-                                               : std::abs(point.m_normalWorldOnB.dot(slide));
+      // touch the wall it slides along; a hinged body's point moves across the hinge's axis.
+      double along_free = slide.isZero() ? (point.m_normalWorldOnB * free_directions).length()
+                                         : std::abs(point.m_normalWorldOnB.dot(slide));
+      if (!axis.isZero()) {
+        const btVector3 at = manifold.getBody0() == target ? point.getPositionWorldOnA() : point.getPositionWorldOnB();
+        const btVector3 moves = axis.cross(at - pivot);
+        along_free = moves.length() > 0.0 ? std::abs(point.m_normalWorldOnB.dot(moves.normalized())) : 0.0;
+      }
       deepest = std::max(deepest, -static_cast<double>(point.getDistance()) * along_free);
     }
   }

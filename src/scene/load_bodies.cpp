@@ -228,6 +228,24 @@ bodies::Coupled<Dim> read_coupled(JsonObject& o, JsonObject& m, const Shape<Dim>
       m.fail("rotation", "a body on a slider does not turn; leave \"rotation\" out or set it false");
     c.slide_direction = d.normalized();
   }
+  if (m.has("hinge")) {
+    JsonObject h = m.object("hinge");
+    typename bodies::Coupled<Dim>::Hinge hinge;
+    hinge.pivot = as_vector<Dim>(h.at("pivot"), h.path_of("pivot"), s.file);
+    if constexpr (Dim == 2) {
+      hinge.axis = 1.0;
+    } else {
+      const Vec<3> a = as_vector<3>(h.at("axis"), h.path_of("axis"), s.file);
+      if (!(a.norm() > 0.0)) h.fail("axis", "expected a direction, found the zero vector");
+      hinge.axis = a.normalized();
+    }
+    h.finish();
+    if (c.constraint != bodies::Constraint::none)
+      m.fail("hinge", "a hinged body takes no \"constraint\" (the hinge is its constraint)");
+    if (c.slide_direction) m.fail("hinge", "a body is either on a slider or hinged, not both");
+    if (!c.rotation) m.fail("rotation", "a hinged body turns about its hinge; leave \"rotation\" out or set it true");
+    c.hinge = hinge;
+  }
   if (!bodies::is_convex(shape))
     throw InputError(s.file, o.path_of(Dim == 2 ? "polygon" : "stl"),
                      "a coupled body must be convex (Bullet collides convex shapes)");

@@ -280,3 +280,74 @@ void slides_along(const Vec<Dim>& direction) {
 
 TEST(BulletWorld, SliderMovesAlongItsDirectionOnly) { slides_along<2>(Vec<2>(2.0, -1.0)); }
 TEST(BulletWorld3d, SliderMovesAlongItsDirectionOnly) { slides_along<3>(Vec<3>(2.0, -1.0, 0.5)); }
+
+// A hinged body under gravity alone is a compound pendulum: its period is
+// 2 pi sqrt(I_p / (m g d)) (1 + theta0^2 / 16 + ...), I_p its moment of inertia about the hinge's
+// axis, d the distance from the axis to its centre and theta0 = 0.05 rad the amplitude, and the
+// centre stays d from the axis. The next term of the series is 2e-8; semi-implicit Euler
+// changes the period by about (omega dt)^2 / 24 = 2e-6; the bound 1e-5 is five times that.
+template <int Dim>
+void swings_about_its_hinge(const Spin<Dim>& axis) {
+  const double g = 9.81, dt = 1e-3, d = 0.15, theta0 = 0.05, m = 2.0;
+  Vec<Dim> gravity = Vec<Dim>::Zero();
+  gravity.y() = -g;
+  BulletWorld<Dim> world(gravity, 1e-3);
+  Coupled<Dim> c;
+  c.mass = m;
+  Vec<Dim> pivot = Vec<Dim>::Zero(), hanging = Vec<Dim>::Zero();
+  pivot.y() = 1.0;
+  hanging.y() = -d;
+  double about_axis = 0.0;  // the centroidal moment about the axis
+  BodyState<Dim> start;
+  Shape<Dim> shape;
+  shape.type = Shape<Dim>::Type::box;
+  if constexpr (Dim == 2) {
+    shape.min = Vec<2>(-0.05, -0.2);
+    shape.max = Vec<2>(0.05, 0.2);
+    c.inertia = m * (0.01 + 0.16) / 12.0;
+    about_axis = c.inertia;
+    start.centre = pivot + rotation(theta0) * hanging;
+    start.orientation = theta0;
+  } else {
+    shape.min = Vec<3>(-0.05, -0.2, -0.08);
+    shape.max = Vec<3>(0.05, 0.2, 0.08);
+    c.inertia = m * Vec<3>(0.16 + 0.0256, 0.01 + 0.0256, 0.01 + 0.16) / 12.0;
+    about_axis = axis.dot(c.inertia.asDiagonal() * axis);
+    const Eigen::Quaterniond q(Eigen::AngleAxisd(theta0, axis));
+    start.centre = pivot + q.toRotationMatrix() * hanging;
+    start.orientation = q;
+  }
+  c.hinge = typename Coupled<Dim>::Hinge{pivot, axis};
+  const int body = world.add_body(shape, start, c);
+  const double period = 2.0 * pi * std::sqrt((about_axis + m * d * d) / (m * g * d)) * (1.0 + theta0 * theta0 / 16.0);
+  // Upward crossings of the centre through the lowest point: the sign of its offset across.
+  auto across = [&](const BodyState<Dim>& s) {
+    if constexpr (Dim == 2)
+      return s.centre.x() - pivot.x();
+    else
+      return (s.centre - pivot).dot(axis.cross(Vec<3>::UnitY()));
+  };
+  std::vector<double> crossings;
+  double before = across(world.state(body)), largest_gap = 0.0;
+  for (int n = 1; n <= static_cast<int>(3.5 * period / dt); ++n) {
+    world.step(dt);
+    const BodyState<Dim> s = world.state(body);
+    const double now = across(s);
+    if (before < 0.0 && now >= 0.0) crossings.push_back((n - 1 + before / (before - now)) * dt);
+    before = now;
+    Vec<Dim> r = s.centre - pivot;
+    if constexpr (Dim == 3) r -= r.dot(axis) * axis;
+    largest_gap = std::max(largest_gap, std::abs(r.norm() - d));
+  }
+  ASSERT_GE(crossings.size(), 3u);
+  const double measured = (crossings.back() - crossings.front()) / static_cast<double>(crossings.size() - 1);
+  std::printf("%dD hinge: period %.6f s, compound pendulum %.6f s (%+.2e); centre off its circle by at most %.1e m\n",
+              Dim, measured, period, measured / period - 1.0, largest_gap);
+  EXPECT_NEAR(measured / period, 1.0, 1e-5);
+  EXPECT_LT(largest_gap, 1e-6);
+}
+
+TEST(BulletWorld, HingedBodySwingsAsACompoundPendulum) { swings_about_its_hinge<2>(1.0); }
+TEST(BulletWorld3d, HingedBodySwingsAsACompoundPendulum) {
+  swings_about_its_hinge<3>(Vec<3>(1.0, 0.0, 1.0).normalized());
+}

@@ -207,3 +207,30 @@ TEST(Coupling, BodyStartingInsideAContactSurfaceIsRefused) {
   EXPECT_NO_THROW(Simulation<2> sim(scene(0.02, 0.1, "\"none\"")));
   EXPECT_NO_THROW(Simulation<2> sim(scene(0.02, 0.0, "\"vertical\"")));  // on rails along the left wall
 }
+
+// The predictor's estimate for a hinged body, from rest at 0.3 rad under its weight and a fluid
+// load: the angular acceleration about the hinge is the torque there over the moment of inertia
+// about it (parallel axes), tau_p / (I + m d^2); the centre stays on its circle about the pivot.
+TEST(Coupling, HingedBodyPredictorTurnsAboutThePivot) {
+  const double m = 3.0, I = 0.04, d = 0.2, theta = 0.3, dt = 1e-3, g = 9.81;
+  bodies::Coupled<2> c;
+  c.mass = m;
+  c.inertia = I;
+  const Vec<2> pivot(0.5, 1.0);
+  c.hinge = bodies::Coupled<2>::Hinge{pivot, 1.0};
+  bodies::Body<2> body;
+  body.motion = c;
+  body.start.centre = pivot + d * Vec<2>(std::sin(theta), -std::cos(theta));
+  body.start.orientation = theta;
+  body.start.angular_velocity = 0.5;
+  body.fluid_force = Vec<2>(4.0, 1.0);
+  body.fluid_torque = 0.1;
+  const Vec<2> r = body.start.centre - pivot;
+  const double torque = 0.1 + r.x() * (1.0 - m * g) - r.y() * 4.0;
+  const auto s = bodies::predicted_coupled_state(body, Vec<2>(0.0, -g), dt);
+  EXPECT_NEAR(s.angular_velocity, 0.5 + dt * torque / (I + m * d * d), 1e-15);
+  EXPECT_NEAR(s.orientation, theta + 0.5 * dt, 1e-15);
+  EXPECT_NEAR((s.centre - pivot).norm(), d, 1e-15);
+  EXPECT_TRUE(s.centre.isApprox(pivot + bodies::rotation(0.5 * dt) * r, 1e-15));
+  EXPECT_TRUE(s.velocity.isApprox(bodies::spin_cross(s.angular_velocity, Vec<2>(s.centre - pivot)), 1e-15));
+}

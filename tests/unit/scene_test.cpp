@@ -406,6 +406,21 @@ TEST(Scene3d, TwoDimensionalKeysAreRefusedWithAMessage) {
   scene["bodies"][0]["motion"].erase("rotation");
   scene["bodies"][0]["motion"]["slide_along"] = json::parse("[0, 0, 0]");
   EXPECT_EQ(error_of_3d(scene), "test.json: /bodies/0/motion/slide_along: expected a direction, found the zero vector");
+  scene["bodies"][0]["motion"].erase("slide_along");
+  scene["bodies"][0]["motion"]["hinge"] = json::parse(R"({"pivot": [0.5, 0.56, 0.1], "axis": [0, 0, 2]})");
+  EXPECT_EQ(error_of_3d(scene), "(no error)");
+  EXPECT_TRUE(std::get<bodies::Coupled<3>>(parse_scene<3>(scene, "test.json").bodies[0].motion)
+                  .hinge->axis.isApprox(Vec<3>::UnitZ()));
+  scene["bodies"][0]["motion"]["rotation"] = false;
+  EXPECT_EQ(error_of_3d(scene),
+            "test.json: /bodies/0/motion/rotation: a hinged body turns about its hinge; leave \"rotation\" out or set "
+            "it true");
+  scene["bodies"][0]["motion"].erase("rotation");
+  scene["bodies"][0]["motion"]["slide_along"] = json::parse("[1, 0, 0]");
+  EXPECT_EQ(error_of_3d(scene), "test.json: /bodies/0/motion/hinge: a body is either on a slider or hinged, not both");
+  scene["bodies"][0]["motion"].erase("slide_along");
+  scene["bodies"][0]["motion"]["hinge"]["axis"] = json::parse("[0, 0, 0]");
+  EXPECT_EQ(error_of_3d(scene), "test.json: /bodies/0/motion/hinge/axis: expected a direction, found the zero vector");
   scene = minimal_scene_3d();
   scene["output"]["pressure_probes"] = json::parse(R"({"points": [[0.5, 0.1, 0.1]]})");
   scene["output"]["free_surface"] = json::parse(R"({"gauges": [[0.5, 0.1]]})");

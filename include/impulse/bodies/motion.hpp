@@ -68,6 +68,13 @@ struct Coupled {
   // A slider: the body moves along this unit direction only, without turning (a block sliding
   // down a slope); `constraint` is none then.
   std::optional<Vec<Dim>> slide_direction;
+  // A hinge: the body only turns, about the axis through `pivot` (a flap gate); no slider or
+  // `constraint` then. 2D: the axis is z (1); 3D: a unit vector.
+  struct Hinge {
+    Vec<Dim> pivot = Vec<Dim>::Zero();
+    Spin<Dim> axis = zero_axial<Dim>();
+  };
+  std::optional<Hinge> hinge;
 
   // The part of an acceleration (or velocity) the body may take.
   Vec<Dim> free_part(const Vec<Dim>& a) const {
