@@ -43,22 +43,38 @@ BodyState<Dim> at_rest(BodyState<Dim> s) {
   return s;
 }
 
-BodyState<2> table_state(const Body<2>& body, const TableMotion& table, double t) {
-  BodyState<2> s = body.initial;
+// The rotation from entry k's to entry k + 1's over `span`, as an angular velocity (3D: in the
+// scene's frame).
+inline double segment_spin(double from, double to, double span) { return (to - from) / span; }
+inline Vec<3> segment_spin(const Eigen::Quaterniond& from, const Eigen::Quaterniond& to, double span) {
+  const Eigen::AngleAxisd turn(to * from.inverse());
+  return turn.angle() * turn.axis() / span;
+}
+inline double composed(double rotation, double orientation) { return rotation + orientation; }
+inline Eigen::Quaterniond composed(const Eigen::Quaterniond& rotation, const Eigen::Quaterniond& orientation) {
+  return (rotation * orientation).normalized();
+}
+
+template <int Dim>
+BodyState<Dim> table_state(const Body<Dim>& body, const TableMotion<Dim>& table, double t) {
+  BodyState<Dim> s = body.initial;
   const auto& times = table.time;
   if (t <= times.front() || t >= times.back()) {
     const std::size_t k = t <= times.front() ? 0 : times.size() - 1;
     s.centre += table.displacement[k];
-    s.orientation += table.angle[k];
+    s.orientation = composed(table.rotation[k], body.initial.orientation);
     return at_rest(s);
   }
   const std::size_t k = static_cast<std::size_t>(std::upper_bound(times.begin(), times.end(), t) - times.begin()) - 1;
   const double span = times[k + 1] - times[k];
   const double w = (t - times[k]) / span;
   s.centre += (1.0 - w) * table.displacement[k] + w * table.displacement[k + 1];
-  s.orientation += (1.0 - w) * table.angle[k] + w * table.angle[k + 1];
   s.velocity = (table.displacement[k + 1] - table.displacement[k]) / span;
-  s.angular_velocity = (table.angle[k + 1] - table.angle[k]) / span;
+  s.angular_velocity = segment_spin(table.rotation[k], table.rotation[k + 1], span);
+  if constexpr (Dim == 2)
+    s.orientation += (1.0 - w) * table.rotation[k] + w * table.rotation[k + 1];
+  else
+    s.orientation = composed(turned(table.rotation[k], s.angular_velocity, t - times[k]), body.initial.orientation);
   return s;
 }
 
@@ -190,10 +206,7 @@ BodyState<Dim> prescribed_state(const Body<Dim>& body, double t0, double dt) {
                           return s;
                         },
                         [&](const RotationAbout<Dim>& law) { return rotation_state(body, law, t); },
-                        [&](const TableMotion& table) {
-                          if constexpr (Dim == 2) return table_state(body, table, t);
-                          return body.start;
-                        },
+                        [&](const TableMotion<Dim>& table) { return table_state(body, table, t); },
                         [&](const Coupled<Dim>&) { return body.start; },
                     },
                     body.motion);
@@ -219,8 +232,7 @@ BodyState<Dim> predicted_coupled_state(const Body<Dim>& body, const Vec<Dim>& gr
 template <int Dim>
 void apply_stop_condition(Body<Dim>& body, double t) {
   if (body.stopped) return;
-  if constexpr (Dim == 2)
-    if (const auto* table = std::get_if<TableMotion>(&body.motion)) body.stopped = t >= table->time.back();
+  if (const auto* table = std::get_if<TableMotion<Dim>>(&body.motion)) body.stopped = t >= table->time.back();
   if (const auto* law = std::get_if<VelocityLaw<Dim>>(&body.motion); law && law->stop_when)
     body.stopped = law->stop_when->evaluate(law_arguments(body, body.state, t)) != 0.0;
   if (body.stopped) body.state = at_rest(body.state);

@@ -106,7 +106,8 @@ Shape<2> read_shape(JsonObject& o, const Settings<2>& s) {
   return shape;
 }
 
-// A CSV file with a header naming its columns (t and any of dx, dy, angle), relative to the scene file.
+// A CSV file with a header naming its columns (t and any of dx, dy, angle; 3D: dx, dy, dz, rx, ry,
+// rz), relative to the scene file.
 std::map<std::string, std::vector<double>> read_table_file(const std::string& name, const std::string& path,
                                                            const std::string& scene_file) {
   std::filesystem::path file = name;
@@ -150,21 +151,33 @@ std::map<std::string, std::vector<double>> read_table_file(const std::string& na
   return columns;
 }
 
-bodies::TableMotion read_table(JsonObject& m, const std::string& scene_file) {
+// The columns of a motion table besides t: the displacement's, then the rotation's.
+template <int Dim>
+std::vector<std::string> table_columns() {
+  if constexpr (Dim == 2)
+    return {"dx", "dy", "angle"};
+  else
+    return {"dx", "dy", "dz", "rx", "ry", "rz"};
+}
+
+template <int Dim>
+bodies::TableMotion<Dim> read_table(JsonObject& m, const std::string& scene_file) {
+  const auto names = table_columns<Dim>();
   std::map<std::string, std::vector<double>> columns;
   if (m.has("file")) {
     columns = read_table_file(m.string("file"), m.path_of("file"), scene_file);
     for (const auto& [name, values] : columns)
-      if (name != "t" && name != "dx" && name != "dy" && name != "angle")
-        m.fail("file", "unknown column \"" + name + "\" (expected t and any of dx, dy, angle)");
+      if (name != "t" && std::find(names.begin(), names.end(), name) == names.end())
+        m.fail("file", "unknown column \"" + name + "\" (expected t and any of " + names_of(names) + ")");
   } else {
-    for (const std::string name : {"t", "dx", "dy", "angle"})
+    for (const std::string& name : names)
       if (m.has(name)) columns[name] = scene::read_numbers(m.at(name), m.path_of(name), scene_file);
+    if (m.has("t")) columns["t"] = scene::read_numbers(m.at("t"), m.path_of("t"), scene_file);
   }
   const std::string where = m.has("file") ? m.path_of("file") : m.path();
   if (!columns.count("t") || columns["t"].size() < 2)
     throw InputError(scene_file, where, "a motion table needs a time column \"t\" with at least 2 entries");
-  bodies::TableMotion table;
+  bodies::TableMotion<Dim> table;
   table.time = columns["t"];
   const std::size_t n = table.time.size();
   for (std::size_t k = 1; k < n; ++k)
@@ -172,7 +185,7 @@ bodies::TableMotion read_table(JsonObject& m, const std::string& scene_file) {
       throw InputError(scene_file, where,
                        "the times of a motion table must increase; entry " + std::to_string(k) +
                            " (t = " + std::to_string(table.time[k]) + " s) does not");
-  for (const std::string name : {"dx", "dy", "angle"})
+  for (const std::string& name : names)
     if (columns.count(name) && columns[name].size() != n)
       throw InputError(scene_file, where,
                        "column \"" + name + "\" has " + std::to_string(columns[name].size()) + " entries, \"t\" has " +
@@ -181,8 +194,17 @@ bodies::TableMotion read_table(JsonObject& m, const std::string& scene_file) {
     return columns.count(name) ? columns[name] : std::vector<double>(n, 0.0);
   };
   const auto dx = column("dx"), dy = column("dy");
-  for (std::size_t k = 0; k < n; ++k) table.displacement.emplace_back(dx[k], dy[k]);
-  table.angle = column("angle");
+  if constexpr (Dim == 2) {
+    for (std::size_t k = 0; k < n; ++k) table.displacement.emplace_back(dx[k], dy[k]);
+    table.rotation = column("angle");
+  } else {
+    const auto dz = column("dz"), rx = column("rx"), ry = column("ry"), rz = column("rz");
+    for (std::size_t k = 0; k < n; ++k) {
+      table.displacement.emplace_back(dx[k], dy[k], dz[k]);
+      const Vec<3> r(rx[k], ry[k], rz[k]);
+      table.rotation.push_back(bodies::turned(bodies::unrotated<3>(), r, 1.0));
+    }
+  }
   return table;
 }
 
@@ -269,9 +291,7 @@ bodies::Coupled<Dim> read_coupled(JsonObject& o, JsonObject& m, const Shape<Dim>
 template <int Dim>
 bodies::Motion<Dim> read_motion(JsonObject& o, const Shape<Dim>& shape, const Settings<Dim>& s) {
   JsonObject m = o.object("motion");
-  const std::vector<std::string> types =
-      Dim == 2 ? std::vector<std::string>{"fixed", "velocity", "sinusoidal", "rotation", "table", "coupled"}
-               : std::vector<std::string>{"fixed", "velocity", "sinusoidal", "rotation", "coupled"};
+  const std::vector<std::string> types{"fixed", "velocity", "sinusoidal", "rotation", "table", "coupled"};
   const std::string type = m.choice("type", types, "fixed");
   bodies::Motion<Dim> motion = bodies::Fixed{};
   if (type == "velocity") {
@@ -307,8 +327,8 @@ bodies::Motion<Dim> read_motion(JsonObject& o, const Shape<Dim>& shape, const Se
     else
       law.angular_velocity = as_vector<3>(m.at("angular_velocity"), m.path_of("angular_velocity"), s.file);
     motion = law;
-  } else if constexpr (Dim == 2) {
-    if (type == "table") motion = read_table(m, s.file);
+  } else if (type == "table") {
+    motion = read_table<Dim>(m, s.file);
   }
   m.finish();
   return motion;

@@ -171,3 +171,47 @@ TEST(MotionLaw, RotationAboutATiltedAxisIn3d) {
     EXPECT_LT((central - omega.cross(x - pivot)).norm(), 1e-8);
   }
 }
+
+// 3D: a table of displacements and rotation vectors. At the entries the body is at the table's
+// pose exactly (a rotation vector r turns by |r| about r / |r|, Rodrigues); between them the
+// centre moves linearly and the body turns at the constant angular velocity that takes one
+// entry's rotation to the next, which a central difference of a particle's position confirms.
+TEST(MotionLaw, TableWithRotationVectorsIn3d) {
+  const auto settings = parse_scene<3>(json::parse(R"J({
+    "dimension": 3,
+    "domain": { "min": [0, 0, 0], "max": [1, 1, 1] },
+    "particle_spacing": 0.02,
+    "fluid_properties": { "sound_speed": 15 },
+    "time": { "end": 1 },
+    "fluid": [ { "box": { "min": [0, 0, 0], "max": [1, 0.2, 1] } } ],
+    "walls": [ { "tank": { "min": [0, 0, 0], "max": [1, 1, 1] } } ],
+    "bodies": [ { "name": "paddle", "box": { "min": [0.4, 0.4, 0.45], "max": [0.6, 0.5, 0.55] },
+                  "motion": { "type": "table", "t": [0, 0.5, 1.0], "dx": [0, 0.1, 0.1], "dz": [0, 0, -0.05],
+                              "rx": [0, 0.3, 0.3], "ry": [0, 0, 0.4], "rz": [0, 0.2, 0.2] } } ],
+    "output": { "directory": "unused", "interval": 1 }
+  })J"),
+                                       "table_3d.json");
+  auto body = bodies::make_body(settings.bodies[0], settings.particle_spacing, 0);
+  auto rodrigues = [](const Vec<3>& r, const Vec<3>& x) {
+    const double a = r.norm();
+    const Vec<3> k = r / a;
+    return Vec<3>(x * std::cos(a) + k.cross(x) * std::sin(a) + k * k.dot(x) * (1.0 - std::cos(a)));
+  };
+  auto state_at = [&](double time) { return bodies::prescribed_state(body, time, 0.0); };
+  const Vec<3> c0 = body.initial.centre, offset = body.particle_offsets.front();
+  const std::vector<Vec<3>> rotations{Vec<3>(0.3, 0.0, 0.2), Vec<3>(0.3, 0.4, 0.2)};
+  const std::vector<Vec<3>> moves{Vec<3>(0.1, 0.0, 0.0), Vec<3>(0.1, 0.0, -0.05)};
+  for (std::size_t k = 0; k < 2; ++k) {
+    const auto s = state_at(0.5 * static_cast<double>(k + 1) - 1e-12 * static_cast<double>(k));
+    EXPECT_LT((s.centre - (c0 + moves[k])).norm(), 1e-12);
+    EXPECT_LT((bodies::point_position(s, offset) - (s.centre + rodrigues(rotations[k], offset))).norm(), 1e-10);
+  }
+  const double t = 0.7, h = 1e-6;
+  const auto s = state_at(t);
+  EXPECT_LT((s.velocity - Vec<3>(0.0, 0.0, -0.1)).norm(), 1e-12);
+  const Vec<3> x = bodies::point_position(s, offset);
+  const Vec<3> central =
+      (bodies::point_position(state_at(t + h), offset) - bodies::point_position(state_at(t - h), offset)) / (2.0 * h);
+  EXPECT_LT((central - bodies::point_velocity(s, x)).norm(), 1e-8);
+  EXPECT_GT(s.angular_velocity.norm(), 0.5);  // it turns: (0.4 rad about y, composed) over 0.5 s
+}

@@ -395,8 +395,9 @@ TEST(Scene3d, TwoDimensionalKeysAreRefusedWithAMessage) {
   scene["bodies"] = json::parse(
       R"([{"name": "ball", "sphere": {"center": [0.5, 0.5, 0.1], "radius": 0.05}, "motion": {"type": "table"}}])");
   EXPECT_EQ(error_of_3d(scene),
-            "test.json: /bodies/0/motion/type: expected one of \"fixed\", \"velocity\", \"sinusoidal\", "
-            "\"rotation\", \"coupled\", found the string \"table\"");
+            "test.json: /bodies/0/motion: a motion table needs a time column \"t\" with at least 2 entries");
+  scene["bodies"][0]["motion"] = json::parse(R"({"type": "table", "t": [0, 1], "angle": [0, 1]})");
+  EXPECT_EQ(error_of_3d(scene).find("test.json: /bodies/0/motion/angle: unknown key"), 0u) << error_of_3d(scene);
   scene["bodies"][0]["motion"] = json::parse(R"({"type": "coupled", "density": 900, "slide_along": [1, -1, 0]})");
   EXPECT_EQ(error_of_3d(scene), "(no error)");
   scene["bodies"][0]["motion"]["rotation"] = true;

@@ -41,13 +41,17 @@ struct RotationAbout {
   Spin<Dim> angular_velocity = zero_axial<Dim>();  // rad/s
 };
 
-// A table of displacements (of the centre from where the shape puts it) and angles against
-// time, interpolated linearly; the velocity is that of the segment. Before the first time the
-// body sits at the first entry, after the last at the last one, at rest (stopped). 2D.
+// A table of displacements (of the centre from where the shape puts it) and rotations (about
+// the centre, from the orientation the shape gives) against time, interpolated linearly; the
+// velocity is that of the segment. Before the first time the body sits at the first entry,
+// after the last at the last one, at rest (stopped). A rotation is an angle about z in 2D and a
+// rotation vector in 3D (axis times angle, rad); between two entries a 3D body turns at the one
+// angular velocity that takes the first rotation to the next.
+template <int Dim>
 struct TableMotion {
   std::vector<double> time;
-  std::vector<Vec<2>> displacement;
-  std::vector<double> angle;
+  std::vector<Vec<Dim>> displacement;
+  std::vector<Orientation<Dim>> rotation;
 };
 
 // Along which directions a coupled body may move. 2D: vertical is y only, horizontal x only.
@@ -102,11 +106,13 @@ template <int Dim>
 struct MotionOf;
 template <>
 struct MotionOf<2> {
-  using type = std::variant<Fixed, VelocityLaw<2>, SinusoidalTranslation<2>, RotationAbout<2>, TableMotion, Coupled<2>>;
+  using type =
+      std::variant<Fixed, VelocityLaw<2>, SinusoidalTranslation<2>, RotationAbout<2>, TableMotion<2>, Coupled<2>>;
 };
 template <>
 struct MotionOf<3> {
-  using type = std::variant<Fixed, VelocityLaw<3>, SinusoidalTranslation<3>, RotationAbout<3>, Coupled<3>>;
+  using type =
+      std::variant<Fixed, VelocityLaw<3>, SinusoidalTranslation<3>, RotationAbout<3>, TableMotion<3>, Coupled<3>>;
 };
 template <int Dim>
 using Motion = typename MotionOf<Dim>::type;
