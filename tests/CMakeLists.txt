@@ -28,6 +28,8 @@ impulse_test(wall_leaks_test unit unit/wall_leaks_test.cpp)
 impulse_test(boundary_pressure_test unit unit/boundary_pressure_test.cpp)
 impulse_test(scenes_test unit smoke/scenes_test.cpp)
 impulse_test(body_loads_test unit output/body_loads_test.cpp)
+impulse_test(vorticity_grid_3d_test unit output/vorticity_grid_3d_test.cpp)
+target_link_libraries(vorticity_grid_3d_test PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
 
 # The command-line program: bad input is one clear message and a non-zero exit code.
 add_test(NAME cli_missing_scene COMMAND impulse_cli run ${PROJECT_SOURCE_DIR}/tests/data/does-not-exist.json)

@@ -127,8 +127,7 @@ void OutputSeries<Dim>::measure(Simulation<Dim>& sim) {
   const diagnostics::FluidSampler<Dim> sampler(sim.particles(), sim.settings().smoothing_kernel());
   if (profile) surface_->write_profile(t, sampler);
   if (gauge) surface_->write_gauges(t, sampler);
-  if constexpr (Dim == 2)  // the vorticity grid and body pressure sensors are 2D
-    if (grid) write_vorticity_grid(t, sampler, omega);
+  if (grid) write_vorticity_grid(t, sampler, omega);
   if (probe) {
     // A dry point (fluid fraction below diagnostics::wet_fraction) has no pressure.
     probes_->out() << std::setprecision(10) << t;
@@ -188,27 +187,34 @@ void OutputSeries<Dim>::write_body(Simulation<Dim>& sim, std::size_t b) {
   series.outline.add(sim.time(), body.name + name);
 }
 
-// vorticity_grid_NNNNNN.vti: omega interpolated from the fluid (s^-1; 0 where the fluid fraction
-// is below 1/2, i.e. outside the fluid) and the fluid fraction itself.
+// vorticity_grid_NNNNNN.vti: omega (2D; |omega| in 3D) interpolated from the fluid (s^-1; 0 where
+// the fluid fraction is below 1/2, i.e. outside the fluid) and the fluid fraction itself.
 template <int Dim>
-void OutputSeries<Dim>::write_vorticity_grid(double time, const diagnostics::FluidSampler<2>& sampler,
+void OutputSeries<Dim>::write_vorticity_grid(double time, const diagnostics::FluidSampler<Dim>& sampler,
                                              std::span<const double> omega) {
   const auto& grid = *settings_.vorticity_grid;
-  const int nodes_x = static_cast<int>(std::floor((grid.max.x() - grid.min.x()) / grid.spacing + 1e-9)) + 1;
-  const int nodes_y = static_cast<int>(std::floor((grid.max.y() - grid.min.y()) / grid.spacing + 1e-9)) + 1;
-  std::vector<double> vorticity(static_cast<std::size_t>(nodes_x) * nodes_y), fraction(vorticity.size());
-#pragma omp parallel for schedule(dynamic, 4)
-  for (int j = 0; j < nodes_y; ++j)
-    for (int i = 0; i < nodes_x; ++i) {
-      const Vec<2> x = grid.min + grid.spacing * Vec<2>(i, j);
-      const std::size_t k = static_cast<std::size_t>(j) * nodes_x + i;
-      fraction[k] = sampler.fluid_fraction(x);
-      vorticity[k] = sampler.interpolate(x, omega, 0.5);
+  std::array<int, Dim> nodes{};
+  std::size_t count = 1;
+  for (int d = 0; d < Dim; ++d) {
+    nodes[d] = static_cast<int>(std::floor((grid.max[d] - grid.min[d]) / grid.spacing + 1e-9)) + 1;
+    count *= static_cast<std::size_t>(nodes[d]);
+  }
+  std::vector<double> vorticity(count), fraction(count);
+#pragma omp parallel for schedule(dynamic, 64)
+  for (std::size_t k = 0; k < count; ++k) {
+    Vec<Dim> x = grid.min;  // node (i, j[, l]) of index k = i + nodes[0] (j + nodes[1] l)
+    std::size_t rest = k;
+    for (int d = 0; d < Dim; ++d) {
+      x[d] += grid.spacing * static_cast<double>(rest % static_cast<std::size_t>(nodes[d]));
+      rest /= static_cast<std::size_t>(nodes[d]);
     }
+    fraction[k] = sampler.fluid_fraction(x);
+    vorticity[k] = sampler.interpolate(x, omega, 0.5);
+  }
   char name[64];
   std::snprintf(name, sizeof name, "vorticity_grid_%06d.vti", grid_frame_++);
   const GridField fields[] = {{"vorticity", vorticity}, {"fluid_fraction", fraction}};
-  write_grid_vti(directory_ + "/" + name, grid.min, grid.spacing, nodes_x, nodes_y, fields, settings_.compression);
+  write_grid_vti<Dim>(directory_ + "/" + name, grid.min, grid.spacing, nodes, fields, settings_.compression);
   grid_->add(time, name);
 }
 

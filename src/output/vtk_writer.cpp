@@ -214,12 +214,13 @@ void write_surface_vtp(const std::string& path, std::span<const Vec<3>> vertices
   write_xml<vtkXMLPolyDataWriter>(path, poly.GetPointer(), compression);
 }
 
-void write_grid_vti(const std::string& path, const Vec<2>& origin, double spacing, int nodes_x, int nodes_y,
+template <int Dim>
+void write_grid_vti(const std::string& path, const Vec<Dim>& origin, double spacing, const std::array<int, Dim>& nodes,
                     std::span<const GridField> fields, Compression compression) {
   vtkNew<vtkImageData> image;
-  image->SetOrigin(origin.x(), origin.y(), 0.0);
+  image->SetOrigin(origin.x(), origin.y(), Dim == 3 ? origin[Dim - 1] : 0.0);
   image->SetSpacing(spacing, spacing, spacing);
-  image->SetDimensions(nodes_x, nodes_y, 1);
+  image->SetDimensions(nodes[0], nodes[1], Dim == 3 ? nodes[Dim - 1] : 1);
   for (const auto& field : fields) {
     vtkNew<vtkDoubleArray> array;
     array->SetName(field.name.c_str());
@@ -229,6 +230,11 @@ void write_grid_vti(const std::string& path, const Vec<2>& origin, double spacin
   }
   write_xml<vtkXMLImageDataWriter>(path, image.GetPointer(), compression);
 }
+
+template void write_grid_vti<2>(const std::string&, const Vec<2>&, double, const std::array<int, 2>&,
+                                std::span<const GridField>, Compression);
+template void write_grid_vti<3>(const std::string&, const Vec<3>&, double, const std::array<int, 3>&,
+                                std::span<const GridField>, Compression);
 
 PvdCollection::PvdCollection(std::string path, std::optional<double> resume_at) : path_(std::move(path)) {
   if (!resume_at) return;

@@ -69,24 +69,25 @@ void read_output(JsonObject& root, Settings<Dim>& s) {
     p.finish();
     s.output.pressure_probes = probes;
   }
+  if (o.has("vorticity_grid")) {
+    JsonObject g = o.object("vorticity_grid");
+    VorticityGridOutput<Dim> grid;
+    grid.times = read_ascending_times(g, "times");
+    const Box<Dim> box = g.has("box") ? read_box<Dim>(g, "box") : s.domain;
+    grid.min = box.min;
+    grid.max = box.max;
+    grid.spacing = g.positive("spacing", s.particle_spacing);
+    const double nodes = ((grid.max - grid.min) / grid.spacing).array().floor().matrix().prod();
+    if ((grid.max - grid.min).maxCoeff() / grid.spacing > 20000.0 || (Dim == 3 && nodes > 1e8))
+      g.fail("spacing", std::string(Dim == 2 ? "expected at most 20000 grid nodes along an axis"
+                                             : "expected at most 20000 grid nodes along an axis and 1e8 in all") +
+                            ", found spacing " + describe(g.raw().value("spacing", json(grid.spacing))));
+    g.finish();
+    s.output.vorticity_grid = grid;
+  }
   if constexpr (Dim == 3) {
-    for (const char* key : {"vorticity_grid", "still_water_level"})
-      if (o.has(key)) o.fail(key, "this output is 2D only so far; a 3D scene cannot ask for it");
+    if (o.has("still_water_level")) o.fail("still_water_level", "this output is 2D only so far; a 3D scene cannot ask for it");
   } else {
-    if (o.has("vorticity_grid")) {
-      JsonObject g = o.object("vorticity_grid");
-      VorticityGridOutput grid;
-      grid.times = read_ascending_times(g, "times");
-      const Box<2> box = g.has("box") ? read_box<2>(g, "box") : s.domain;
-      grid.min = box.min;
-      grid.max = box.max;
-      grid.spacing = g.positive("spacing", s.particle_spacing);
-      if ((grid.max - grid.min).maxCoeff() / grid.spacing > 20000.0)
-        g.fail("spacing", "expected at most 20000 grid nodes along an axis, found spacing " +
-                              describe(g.raw().value("spacing", json(grid.spacing))));
-      g.finish();
-      s.output.vorticity_grid = grid;
-    }
     if (o.has("still_water_level")) s.output.still_water_level = o.number("still_water_level");
   }
   o.finish();

@@ -431,8 +431,15 @@ TEST(Scene3d, TwoDimensionalKeysAreRefusedWithAMessage) {
             "test.json: /output/free_surface/profile_times: profiles are 2D only so far; a 3D scene can have gauges");
   scene = minimal_scene_3d();
   scene["output"]["vorticity_grid"] = json::parse(R"({"times": [0.1]})");
+  EXPECT_EQ(error_of_3d(scene), "(no error)");
+  scene["output"]["vorticity_grid"]["spacing"] = 1e-4;  // 1e4 x 6e3 x 2e3 nodes
   EXPECT_EQ(error_of_3d(scene),
-            "test.json: /output/vorticity_grid: this output is 2D only so far; a 3D scene cannot ask for it");
+            "test.json: /output/vorticity_grid/spacing: expected at most 20000 grid nodes along an axis and 1e8 in "
+            "all, found spacing the number 0.0001");
+  scene["output"]["vorticity_grid"].erase("spacing");
+  scene["output"]["still_water_level"] = 0.4;
+  EXPECT_EQ(error_of_3d(scene),
+            "test.json: /output/still_water_level: this output is 2D only so far; a 3D scene cannot ask for it");
   scene = minimal_scene_3d();
   scene["fluid"][0]["velocity"] = json::parse(R"([0, 0])");
   EXPECT_EQ(error_of_3d(scene),

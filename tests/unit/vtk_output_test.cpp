@@ -215,7 +215,7 @@ TEST(VtkOutput, GridReadsBackWithVtk) {
   std::vector<double> omega(nx * ny), fraction(nx * ny, 1.0);
   for (int k = 0; k < nx * ny; ++k) omega[k] = 0.5 * k;
   const impulse::output::GridField fields[] = {{"vorticity", omega}, {"fluid_fraction", fraction}};
-  impulse::output::write_grid_vti(path, impulse::Vec<2>(0.1, -0.2), 0.05, nx, ny, fields);
+  impulse::output::write_grid_vti<2>(path, impulse::Vec<2>(0.1, -0.2), 0.05, {nx, ny}, fields);
   vtkNew<vtkXMLImageDataReader> reader;
   reader->SetFileName(path.c_str());
   reader->Update();
@@ -237,4 +237,31 @@ TEST(VtkOutput, GridReadsBackWithVtk) {
   // Node (i, j) at index i + nx j: node (2, 1) holds value 0.5 * 6.
   EXPECT_DOUBLE_EQ(read->GetTuple1(2 + nx * 1), 3.0);
   ASSERT_NE(image->GetPointData()->GetArray("fluid_fraction"), nullptr);
+}
+
+// 3D: node (i, j, k) at index i + nx (j + ny k), origin and spacing as given.
+TEST(VtkOutput, GridReadsBackWithVtkIn3d) {
+  const std::string path = testing::TempDir() + "impulse_grid_3d.vti";
+  const int nx = 4, ny = 3, nz = 2;
+  std::vector<double> omega(nx * ny * nz);
+  for (int k = 0; k < nx * ny * nz; ++k) omega[k] = 0.5 * k;
+  const impulse::output::GridField fields[] = {{"vorticity", omega}};
+  impulse::output::write_grid_vti<3>(path, impulse::Vec<3>(0.1, -0.2, 0.3), 0.05, {nx, ny, nz}, fields);
+  vtkNew<vtkXMLImageDataReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  vtkImageData* image = reader->GetOutput();
+  int dims[3];
+  image->GetDimensions(dims);
+  EXPECT_EQ(dims[0], nx);
+  EXPECT_EQ(dims[1], ny);
+  EXPECT_EQ(dims[2], nz);
+  double origin[3];
+  image->GetOrigin(origin);
+  EXPECT_DOUBLE_EQ(origin[2], 0.3);
+  vtkDataArray* read = image->GetPointData()->GetArray("vorticity");
+  ASSERT_NE(read, nullptr);
+  // The value at the node nearest (0.1 + 2 dx, -0.2 + dy, 0.3 + dz): index 2 + 4 (1 + 3) = 18.
+  double x[3] = {0.2, -0.15, 0.35};
+  EXPECT_DOUBLE_EQ(read->GetTuple1(image->FindPoint(x)), 9.0);
 }

@@ -67,7 +67,7 @@ class OutputSeries {
 
  private:
   void write_body(Simulation<Dim>& sim, std::size_t b);
-  void write_vorticity_grid(double time, const diagnostics::FluidSampler<2>& sampler, std::span<const double> omega);
+  void write_vorticity_grid(double time, const diagnostics::FluidSampler<Dim>& sampler, std::span<const double> omega);
 
   struct BodySeries {
     BodyCsv<Dim> csv;

@@ -42,13 +42,15 @@ void write_outline_vtp(const std::string& path, std::span<const Vec<2>> outline,
 void write_surface_vtp(const std::string& path, std::span<const Vec<3>> vertices,
                        std::span<const std::array<int, 3>> triangles, Compression compression = Compression::lz4);
 
-// Fields on a regular grid of nodes x = origin + (i, j) spacing, i < nodes_x, j < nodes_y, as VTK
-// image data (.vti, point data, node (i, j) at index i + nodes_x j), one layer in z.
+// Fields on a regular grid of nodes x = origin + (i, j[, k]) spacing, i < nodes[0], j < nodes[1]
+// (k < nodes[2]), as VTK image data (.vti, point data, node (i, j, k) at index
+// i + nodes[0] (j + nodes[1] k)); one layer in z in 2D.
 struct GridField {
   std::string name;
   std::span<const double> values;
 };
-void write_grid_vti(const std::string& path, const Vec<2>& origin, double spacing, int nodes_x, int nodes_y,
+template <int Dim>
+void write_grid_vti(const std::string& path, const Vec<Dim>& origin, double spacing, const std::array<int, Dim>& nodes,
                     std::span<const GridField> fields, Compression compression = Compression::lz4);
 
 // A .pvd time collection, rewritten after every added frame so an interrupted run stays readable.

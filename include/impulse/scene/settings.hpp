@@ -73,10 +73,11 @@ struct FreeSurfaceOutput {
 };
 
 // Vorticity interpolated onto a regular grid (.vti) at listed times.
+template <int Dim>
 struct VorticityGridOutput {
-  std::vector<double> times;                          // s, ascending
-  Vec<2> min = Vec<2>::Zero(), max = Vec<2>::Zero();  // m
-  double spacing = 0.0;                               // m between grid nodes
+  std::vector<double> times;                                // s, ascending
+  Vec<Dim> min = Vec<Dim>::Zero(), max = Vec<Dim>::Zero();  // m
+  double spacing = 0.0;                                     // m between grid nodes
 };
 
 // Pressure at fixed points over time (probes.csv), Shepard-interpolated from the fluid.
@@ -111,7 +112,7 @@ struct OutputSettings {
   bool vorticity = false;  // computed only when asked for
   bool write_boundaries = true;
   std::optional<FreeSurfaceOutput<Dim>> free_surface;
-  std::optional<VorticityGridOutput> vorticity_grid;
+  std::optional<VorticityGridOutput<Dim>> vorticity_grid;
   std::optional<PressureProbesOutput<Dim>> pressure_probes;
   std::optional<double> still_water_level;            // m: body CSVs add penetration = level - lowest point
   std::map<std::string, BodyLoadsOutput> body_loads;  // by body name, for the bodies that ask
