@@ -279,8 +279,12 @@ std::vector<Vec<3>> body_points(const Shape3& s, int layers, double dp) {
       }
       auto index = first;
       do {
-        const Vec<3> x = s.lattice_origin +
-                         (Vec<3>(static_cast<double>(index[0]), static_cast<double>(index[1]), static_cast<double>(index[2])).array() + 0.5).matrix() * dp;
+        const Vec<3> x = s.lattice_origin + (Vec<3>(static_cast<double>(index[0]), static_cast<double>(index[1]),
+                                                    static_cast<double>(index[2]))
+                                                 .array() +
+                                             0.5)
+                                                    .matrix() *
+                                                dp;
         const double distance = surface.signed_distance(x);
         if (distance < 0.0 && distance >= -layers * dp) points.push_back(x);
       } while (next_index(index, first, last));

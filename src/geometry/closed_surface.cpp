@@ -49,9 +49,8 @@ double enclosed_volume(const SurfaceMesh& mesh) {
 
 Vec<3> enclosed_centroid(const SurfaceMesh& mesh) {
   Vec<3> moment = Vec<3>::Zero();
-  for_each_tetrahedron(mesh, [&](const Vec<3>& a, const Vec<3>& b, const Vec<3>& c, double v) {
-    moment += v * (a + b + c) / 4.0;
-  });
+  for_each_tetrahedron(
+      mesh, [&](const Vec<3>& a, const Vec<3>& b, const Vec<3>& c, double v) { moment += v * (a + b + c) / 4.0; });
   return moment / enclosed_volume(mesh);
 }
 
@@ -114,7 +113,8 @@ std::string mesh_defects(const SurfaceMesh& mesh) {
   for (const auto& [edge, count] : edges) {
     const auto reverse = edges.find({edge.second, edge.first});
     const int back = reverse == edges.end() ? 0 : reverse->second;
-    if (count > 1 || back > 1) ++flipped;
+    if (count > 1 || back > 1)
+      ++flipped;
     else if (back == 0) {
       ++open;
       if (!first_open) first_open = &mesh.vertices[static_cast<std::size_t>(edge.first)];

@@ -86,7 +86,8 @@ void read_output(JsonObject& root, Settings<Dim>& s) {
     s.output.vorticity_grid = grid;
   }
   if constexpr (Dim == 3) {
-    if (o.has("still_water_level")) o.fail("still_water_level", "this output is 2D only so far; a 3D scene cannot ask for it");
+    if (o.has("still_water_level"))
+      o.fail("still_water_level", "this output is 2D only so far; a 3D scene cannot ask for it");
   } else {
     if (o.has("still_water_level")) s.output.still_water_level = o.number("still_water_level");
   }

@@ -121,10 +121,10 @@ void read_fluid(JsonObject& root, Settings<Dim>& s) {
     const bool polygon = Dim == 2 && o.has("polygon");
     const bool stl = Dim == 3 && o.has("stl");
     if (int(o.has("box")) + int(polygon) + int(o.has(round)) + int(stl) != 1)
-      throw InputError(
-          s.file, o.path(),
-          Dim == 2 ? "expected exactly one of \"box\", \"circle\" or \"polygon\", found " + describe(list[k])
-                   : "expected exactly one of \"box\", \"sphere\" or \"stl\", found " + describe(list[k]));
+      throw InputError(s.file, o.path(),
+                       Dim == 2
+                           ? "expected exactly one of \"box\", \"circle\" or \"polygon\", found " + describe(list[k])
+                           : "expected exactly one of \"box\", \"sphere\" or \"stl\", found " + describe(list[k]));
     if (stl) {
       region.surface = scene::read_stl_surface(o, "stl");
       check_inside_domain<Dim>(s, *region.surface, o.path_of("stl"), "fluid region");
@@ -159,8 +159,8 @@ void read_fluid(JsonObject& root, Settings<Dim>& s) {
 }
 
 // Tanks (a floor at the lowest y and side walls, open at the top), boxes (solid blocks), polylines
-// (2D) and solids bounded by closed surfaces (3D). Along a periodic axis a tank has no side walls and spans the domain, so its
-// floor closes on itself.
+// (2D) and solids bounded by closed surfaces (3D). Along a periodic axis a tank has no side walls and spans the domain,
+// so its floor closes on itself.
 template <int Dim>
 void read_walls(JsonObject& root, Settings<Dim>& s) {
   if (!root.has("walls")) return;
@@ -174,10 +174,10 @@ void read_walls(JsonObject& root, Settings<Dim>& s) {
     const bool polyline = Dim == 2 && o.has("polyline");
     const bool stl = Dim == 3 && o.has("stl");
     if (int(o.has("tank")) + int(o.has("box")) + int(polyline) + int(stl) != 1)
-      throw InputError(
-          s.file, o.path(),
-          Dim == 2 ? "expected exactly one of \"tank\", \"box\" or \"polyline\", found " + describe(list[k])
-                   : "expected exactly one of \"tank\", \"box\" or \"stl\", found " + describe(list[k]));
+      throw InputError(s.file, o.path(),
+                       Dim == 2
+                           ? "expected exactly one of \"tank\", \"box\" or \"polyline\", found " + describe(list[k])
+                           : "expected exactly one of \"tank\", \"box\" or \"stl\", found " + describe(list[k]));
     if (o.has("box")) wall.block = read_box<Dim>(o, "box");
     if (stl) wall.solid = scene::read_stl_surface(o, "stl");
     if (o.has("tank")) {

@@ -3,11 +3,11 @@
 // boundary particles in their layers without crowding.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <map>
 #include <memory>
-#include <algorithm>
 
 #include "impulse/bodies/shape.hpp"
 
@@ -181,6 +181,6 @@ TEST(Solid, NonConvexMeshIsSaidSo) {
   l.surface = std::make_shared<const geometry::ClosedSurface>(mesh);
   EXPECT_FALSE(is_convex(l));
   EXPECT_NEAR(volume(l), (0.3 * 0.1 + 0.1 * 0.2) * 0.2, 1e-15);
-  EXPECT_TRUE(centroid(l).isApprox(Vec<3>((0.03 * 0.15 + 0.02 * 0.05) / 0.05, (0.03 * 0.05 + 0.02 * 0.2) / 0.05, 0.1),
-                                   1e-13));
+  EXPECT_TRUE(
+      centroid(l).isApprox(Vec<3>((0.03 * 0.15 + 0.02 * 0.05) / 0.05, (0.03 * 0.05 + 0.02 * 0.2) / 0.05, 0.1), 1e-13));
 }

@@ -144,8 +144,8 @@ TEST(ClosedSurface, BadFilesAreErrorsNamingThem) {
   open.triangles.pop_back();
   const std::string open_file = temporary("open.stl");
   test_stl::write_ascii_stl(open_file, open);
-  EXPECT_EQ(message(open_file).find("the STL file \"" + open_file + "\" is not the surface of a solid: it is not closed"),
-            0u)
+  EXPECT_EQ(
+      message(open_file).find("the STL file \"" + open_file + "\" is not the surface of a solid: it is not closed"), 0u)
       << message(open_file);
 }
 

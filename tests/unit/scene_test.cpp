@@ -7,12 +7,12 @@
 #include <filesystem>
 #include <fstream>
 
+#include "../geometry/stl_files.hpp"
+#include "impulse/boundaries/wall_leaks.hpp"
 #include "impulse/errors.hpp"
 #include "impulse/scene/geometry.hpp"
 #include "impulse/scene/lattice.hpp"
 #include "impulse/scene/load_scene.hpp"
-#include "../geometry/stl_files.hpp"
-#include "impulse/boundaries/wall_leaks.hpp"
 #include "minimal_scene.hpp"
 
 using nlohmann::json;
@@ -304,8 +304,8 @@ std::string stl_file(const std::string& name, const geometry::SurfaceMesh& mesh)
 TEST(Scene3d, StlWallAndFluidMakeTheBuiltInBoxesPoints) {
   const Vec<3> lo(0.4, 0.0, 0.04), hi(0.6, 0.12, 0.16);
   json with_box = minimal_scene_3d();
-  with_box["walls"].push_back({{"box", {{"min", {lo.x(), lo.y(), lo.z()}}, {"max", {hi.x(), hi.y(), hi.z()}}}},
-                               {"layers", 2}});
+  with_box["walls"].push_back(
+      {{"box", {{"min", {lo.x(), lo.y(), lo.z()}}, {"max", {hi.x(), hi.y(), hi.z()}}}}, {"layers", 2}});
   json with_stl = minimal_scene_3d();
   with_stl["walls"].push_back({{"stl", stl_file("block.stl", test_stl::box_mesh(lo, hi))}, {"layers", 2}});
   const auto box = parse_scene<3>(with_box, "test.json"), stl = parse_scene<3>(with_stl, "test.json");
@@ -322,8 +322,8 @@ TEST(Scene3d, StlWallAndFluidMakeTheBuiltInBoxesPoints) {
         << x.transpose();
 
   json fluid_stl = minimal_scene_3d();
-  fluid_stl["fluid"][0] = {{"stl", {{"file", stl_file("water_mm.stl", test_stl::box_mesh(1000.0 * lo, 1000.0 * hi))},
-                                    {"scale", 0.001}}}};
+  fluid_stl["fluid"][0] = {
+      {"stl", {{"file", stl_file("water_mm.stl", test_stl::box_mesh(1000.0 * lo, 1000.0 * hi))}, {"scale", 0.001}}}};
   json fluid_box = minimal_scene_3d();
   fluid_box["fluid"][0] = with_box["walls"][1];
   fluid_box["fluid"][0].erase("layers");
@@ -350,13 +350,14 @@ TEST(Scene3d, StlErrorsNameTheFileAndTheKey) {
   scene["fluid"][0]["stl"].erase("scale");
   EXPECT_EQ(error_of_3d(scene), "test.json: /fluid/0/stl: cannot open the STL file \"no_such.stl\"");
   scene = minimal_scene_3d();
-  scene["fluid"][0] = {{"stl", stl_file("outside.stl", test_stl::box_mesh(Vec<3>(0.8, 0.1, 0.1), Vec<3>(1.2, 0.2, 0.15)))}};
-  EXPECT_NE(error_of_3d(scene).find("test.json: /fluid/0/stl: fluid region lies (partly) outside the domain"), std::string::npos)
+  scene["fluid"][0] = {
+      {"stl", stl_file("outside.stl", test_stl::box_mesh(Vec<3>(0.8, 0.1, 0.1), Vec<3>(1.2, 0.2, 0.15)))}};
+  EXPECT_NE(error_of_3d(scene).find("test.json: /fluid/0/stl: fluid region lies (partly) outside the domain"),
+            std::string::npos)
       << error_of_3d(scene);
   json flat = minimal_scene();
   flat["walls"].push_back({{"stl", path}});
-  EXPECT_EQ(error_of(flat).find("test.json: /walls/1: expected exactly one of \"tank\", \"box\" or \"polyline\""),
-            0u)
+  EXPECT_EQ(error_of(flat).find("test.json: /walls/1: expected exactly one of \"tank\", \"box\" or \"polyline\""), 0u)
       << error_of(flat);
 }
 
@@ -366,7 +367,8 @@ TEST(Scene3d, StlBodiesTakeTheirMassPropertiesFromTheMesh) {
   const Mat<3> R = Eigen::AngleAxisd(0.3, Vec<3>::UnitZ()).toRotationMatrix();
   for (auto& v : turned.vertices) v = Vec<3>(0.5, 0.5, 0.1) + R * v;
   json scene = minimal_scene_3d();
-  scene["bodies"] = {{{"name", "block"}, {"stl", stl_file("turned_block.stl", turned)},
+  scene["bodies"] = {{{"name", "block"},
+                      {"stl", stl_file("turned_block.stl", turned)},
                       {"motion", {{"type", "coupled"}, {"density", 500}}}}};
   EXPECT_EQ(error_of_3d(scene).find("test.json: /bodies/0/stl: a coupled body that turns needs the scene's axes as "
                                     "its principal axes of inertia"),

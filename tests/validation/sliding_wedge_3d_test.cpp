@@ -99,8 +99,9 @@ TEST(SlidingWedge3d, CentreLineFollowsTheTwoDimensionalWave) {
         times[k], dp, against_2d.rms, against_2d.largest, against_2d.at, step_coarse.rms, step_coarse.largest,
         step_coarse.at, step_fine.rms, step_fine.largest, step_fine.at, order, error_2d);
     const auto e3 = extremes(three[k]), e2 = extremes(coarse[k]), e1 = extremes(fine[k]), e0 = extremes(finest[k]);
-    std::printf("  highest / lowest surface: 3D %.4f / %.4f m; 2D at dp %.4f / %.4f, dp/2 %.4f / %.4f, dp/4 %.4f / %.4f m\n",
-                e3.first, e3.second, e2.first, e2.second, e1.first, e1.second, e0.first, e0.second);
+    std::printf(
+        "  highest / lowest surface: 3D %.4f / %.4f m; 2D at dp %.4f / %.4f, dp/2 %.4f / %.4f, dp/4 %.4f / %.4f m\n",
+        e3.first, e3.second, e2.first, e2.second, e1.first, e1.second, e0.first, e0.second);
     if (times[k] > asserted_until) continue;  // reported only (docs/validation.md)
     EXPECT_GT(order, 0.0) << "the 2D scene does not converge at t = " << times[k] << " s";
     EXPECT_LE(against_2d.rms, error_2d) << "t = " << times[k] << " s";

@@ -45,8 +45,8 @@ struct FluidRegion {
   std::optional<Box<Dim>> box;  // a box, a circle or a polygon (2D)
   std::optional<Circle<Dim>> circle;
   std::vector<Vec<Dim>> polygon;
-  geometry::SharedSurface surface;  // or, in 3D, the inside of a closed surface (an STL file)
-  Vec<Dim> velocity = Vec<Dim>::Zero();                         // initial velocity, m/s, where no formula is given
+  geometry::SharedSurface surface;       // or, in 3D, the inside of a closed surface (an STL file)
+  Vec<Dim> velocity = Vec<Dim>::Zero();  // initial velocity, m/s, where no formula is given
   std::array<scene::SharedExpression, Dim> velocity_formula{};  // of x, y: replaces a component
   scene::SharedExpression pressure_formula;                     // initial pressure of x, y (Pa); none: hydrostatic
 };
