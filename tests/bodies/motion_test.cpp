@@ -51,6 +51,24 @@ void advance(bodies::Body<2>& body, double& t, double dt, int steps) {
   }
 }
 
+// A 3D box, 0.2 x 0.1 x 0.1 m, in a 1 m tank, with this motion.
+bodies::Body<3> paddle_3d_with(const json& motion) {
+  json scene = json::parse(R"J({
+    "dimension": 3,
+    "domain": { "min": [0, 0, 0], "max": [1, 1, 1] },
+    "particle_spacing": 0.02,
+    "fluid_properties": { "sound_speed": 15 },
+    "time": { "end": 1 },
+    "fluid": [ { "box": { "min": [0, 0, 0], "max": [1, 0.2, 1] } } ],
+    "walls": [ { "tank": { "min": [0, 0, 0], "max": [1, 1, 1] } } ],
+    "bodies": [ { "name": "paddle", "box": { "min": [0.4, 0.4, 0.45], "max": [0.6, 0.5, 0.55] } } ],
+    "output": { "directory": "unused", "interval": 1 }
+  })J");
+  scene["bodies"][0]["motion"] = motion;
+  const auto settings = parse_scene<3>(scene, "motion_3d.json");
+  return bodies::make_body(settings.bodies[0], settings.particle_spacing, 0);
+}
+
 }  // namespace
 
 // Paper eq. (14), dY/dt = -1.03 sqrt(g D) (Y/D) sqrt(1 - Y/D), has the closed form
@@ -136,20 +154,8 @@ TEST(MotionLaw, BadLawsFailAtLoad) {
 // particle follow Rodrigues' rotation of their start offsets from the pivot, and the velocities
 // are omega x (x - pivot), against a central difference of the positions.
 TEST(MotionLaw, RotationAboutATiltedAxisIn3d) {
-  const auto settings = parse_scene<3>(json::parse(R"J({
-    "dimension": 3,
-    "domain": { "min": [0, 0, 0], "max": [1, 1, 1] },
-    "particle_spacing": 0.02,
-    "fluid_properties": { "sound_speed": 15 },
-    "time": { "end": 1 },
-    "fluid": [ { "box": { "min": [0, 0, 0], "max": [1, 0.2, 1] } } ],
-    "walls": [ { "tank": { "min": [0, 0, 0], "max": [1, 1, 1] } } ],
-    "bodies": [ { "name": "paddle", "box": { "min": [0.4, 0.4, 0.45], "max": [0.6, 0.5, 0.55] },
-                  "motion": { "type": "rotation", "pivot": [0.5, 0.7, 0.5], "angular_velocity": [0.6, 0.8, 1.2] } } ],
-    "output": { "directory": "unused", "interval": 1 }
-  })J"),
-                                       "rotation_3d.json");
-  auto body = bodies::make_body(settings.bodies[0], settings.particle_spacing, 0);
+  const auto body = paddle_3d_with(
+      json::parse(R"J({ "type": "rotation", "pivot": [0.5, 0.7, 0.5], "angular_velocity": [0.6, 0.8, 1.2] })J"));
   const Vec<3> pivot(0.5, 0.7, 0.5), omega(0.6, 0.8, 1.2);
   const double rate = omega.norm();
   const Vec<3> k = omega / rate;
@@ -177,21 +183,8 @@ TEST(MotionLaw, RotationAboutATiltedAxisIn3d) {
 // centre moves linearly and the body turns at the constant angular velocity that takes one
 // entry's rotation to the next, which a central difference of a particle's position confirms.
 TEST(MotionLaw, TableWithRotationVectorsIn3d) {
-  const auto settings = parse_scene<3>(json::parse(R"J({
-    "dimension": 3,
-    "domain": { "min": [0, 0, 0], "max": [1, 1, 1] },
-    "particle_spacing": 0.02,
-    "fluid_properties": { "sound_speed": 15 },
-    "time": { "end": 1 },
-    "fluid": [ { "box": { "min": [0, 0, 0], "max": [1, 0.2, 1] } } ],
-    "walls": [ { "tank": { "min": [0, 0, 0], "max": [1, 1, 1] } } ],
-    "bodies": [ { "name": "paddle", "box": { "min": [0.4, 0.4, 0.45], "max": [0.6, 0.5, 0.55] },
-                  "motion": { "type": "table", "t": [0, 0.5, 1.0], "dx": [0, 0.1, 0.1], "dz": [0, 0, -0.05],
-                              "rx": [0, 0.3, 0.3], "ry": [0, 0, 0.4], "rz": [0, 0.2, 0.2] } } ],
-    "output": { "directory": "unused", "interval": 1 }
-  })J"),
-                                       "table_3d.json");
-  auto body = bodies::make_body(settings.bodies[0], settings.particle_spacing, 0);
+  const auto body = paddle_3d_with(json::parse(R"J({ "type": "table", "t": [0, 0.5, 1.0], "dx": [0, 0.1, 0.1],
+    "dz": [0, 0, -0.05], "rx": [0, 0.3, 0.3], "ry": [0, 0, 0.4], "rz": [0, 0.2, 0.2] })J"));
   auto rodrigues = [](const Vec<3>& r, const Vec<3>& x) {
     const double a = r.norm();
     const Vec<3> k = r / a;

@@ -209,6 +209,13 @@ TEST(VtkOutput, BodyParticlesAndOutlineReadBackWithVtk) {
   EXPECT_EQ(ids->GetId(0), ids->GetId(4));  // closed
 }
 
+// The image data of a .vti file, read by `reader` (which owns it).
+vtkImageData* read_image(vtkXMLImageDataReader* reader, const std::string& path) {
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  return reader->GetOutput();
+}
+
 TEST(VtkOutput, GridReadsBackWithVtk) {
   const std::string path = testing::TempDir() + "impulse_grid.vti";
   const int nx = 4, ny = 3;
@@ -217,9 +224,7 @@ TEST(VtkOutput, GridReadsBackWithVtk) {
   const impulse::output::GridField fields[] = {{"vorticity", omega}, {"fluid_fraction", fraction}};
   impulse::output::write_grid_vti<2>(path, impulse::Vec<2>(0.1, -0.2), 0.05, {nx, ny}, fields);
   vtkNew<vtkXMLImageDataReader> reader;
-  reader->SetFileName(path.c_str());
-  reader->Update();
-  vtkImageData* image = reader->GetOutput();
+  vtkImageData* image = read_image(reader, path);
   int dims[3];
   image->GetDimensions(dims);
   EXPECT_EQ(dims[0], nx);
@@ -248,9 +253,7 @@ TEST(VtkOutput, GridReadsBackWithVtkIn3d) {
   const impulse::output::GridField fields[] = {{"vorticity", omega}};
   impulse::output::write_grid_vti<3>(path, impulse::Vec<3>(0.1, -0.2, 0.3), 0.05, {nx, ny, nz}, fields);
   vtkNew<vtkXMLImageDataReader> reader;
-  reader->SetFileName(path.c_str());
-  reader->Update();
-  vtkImageData* image = reader->GetOutput();
+  vtkImageData* image = read_image(reader, path);
   int dims[3];
   image->GetDimensions(dims);
   EXPECT_EQ(dims[0], nx);
