@@ -11,6 +11,7 @@
 #include <vtkXMLImageDataReader.h>
 #include <vtkXMLPolyDataReader.h>
 
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -216,6 +217,12 @@ vtkImageData* read_image(vtkXMLImageDataReader* reader, const std::string& path)
   return reader->GetOutput();
 }
 
+void expect_dimensions(vtkImageData* image, const std::array<int, 3>& expected) {
+  int dims[3];
+  image->GetDimensions(dims);
+  for (int d = 0; d < 3; ++d) EXPECT_EQ(dims[d], expected[static_cast<std::size_t>(d)]) << "axis " << d;
+}
+
 TEST(VtkOutput, GridReadsBackWithVtk) {
   const std::string path = testing::TempDir() + "impulse_grid.vti";
   const int nx = 4, ny = 3;
@@ -225,11 +232,7 @@ TEST(VtkOutput, GridReadsBackWithVtk) {
   impulse::output::write_grid_vti<2>(path, impulse::Vec<2>(0.1, -0.2), 0.05, {nx, ny}, fields);
   vtkNew<vtkXMLImageDataReader> reader;
   vtkImageData* image = read_image(reader, path);
-  int dims[3];
-  image->GetDimensions(dims);
-  EXPECT_EQ(dims[0], nx);
-  EXPECT_EQ(dims[1], ny);
-  EXPECT_EQ(dims[2], 1);
+  expect_dimensions(image, {nx, ny, 1});
   double origin[3], spacing[3];
   image->GetOrigin(origin);
   image->GetSpacing(spacing);
@@ -254,11 +257,7 @@ TEST(VtkOutput, GridReadsBackWithVtkIn3d) {
   impulse::output::write_grid_vti<3>(path, impulse::Vec<3>(0.1, -0.2, 0.3), 0.05, {nx, ny, nz}, fields);
   vtkNew<vtkXMLImageDataReader> reader;
   vtkImageData* image = read_image(reader, path);
-  int dims[3];
-  image->GetDimensions(dims);
-  EXPECT_EQ(dims[0], nx);
-  EXPECT_EQ(dims[1], ny);
-  EXPECT_EQ(dims[2], nz);
+  expect_dimensions(image, {nx, ny, nz});
   double origin[3];
   image->GetOrigin(origin);
   EXPECT_DOUBLE_EQ(origin[2], 0.3);
