@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <array>
 #include <filesystem>
 #include <iomanip>
 #include <sstream>
@@ -57,6 +58,25 @@ std::string prepare_output_directory(const std::string& directory, const std::st
   return directory;
 }
 
+namespace {
+
+// walls.vtp: the surfaces of the scene's STL walls (3D), one triangle mesh for all, written once
+// (they do not move); none without such a wall.
+void write_wall_surfaces(const std::string& directory, const Settings<3>& scene) {
+  std::vector<Vec<3>> vertices;
+  std::vector<std::array<int, 3>> triangles;
+  for (const auto& wall : scene.walls) {
+    if (!wall.solid) continue;
+    const auto& mesh = wall.solid->mesh();
+    const int first = static_cast<int>(vertices.size());
+    vertices.insert(vertices.end(), mesh.vertices.begin(), mesh.vertices.end());
+    for (const auto& t : mesh.triangles) triangles.push_back({first + t[0], first + t[1], first + t[2]});
+  }
+  if (!triangles.empty()) write_surface_vtp(directory + "/walls.vtp", vertices, triangles, scene.output.compression);
+}
+
+}  // namespace
+
 template <int Dim>
 OutputSeries<Dim>::OutputSeries(const std::string& directory, const Settings<Dim>& scene,
                                 const std::vector<bodies::Body<Dim>>& bodies, std::optional<double> resume_at)
@@ -66,6 +86,7 @@ OutputSeries<Dim>::OutputSeries(const std::string& directory, const Settings<Dim
       boundary_(directory + "/boundary.pvd", resume_at),
       diagnostics_(directory + "/diagnostics.csv", resume_at),
       frame_(static_cast<int>(fluid_.size())) {
+  if constexpr (Dim == 3) write_wall_surfaces(directory, scene);
   if (!bodies.empty()) std::filesystem::create_directories(directory + "/bodies");
   for (const auto& body : bodies) {
     const std::string base = directory + "/bodies/" + body.name;

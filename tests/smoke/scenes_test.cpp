@@ -65,6 +65,9 @@ void runs_a_few_steps(const Settings<Dim>& settings, const std::string& scene) {
   if (!output.vorticity && !output.vorticity_grid) {
     EXPECT_FALSE(ran.count("vorticity")) << "vorticity computed though no output asks for it";
   }
+  bool stl_walls = false;
+  for (const auto& wall : sim.settings().walls) stl_walls = stl_walls || wall.solid;
+  EXPECT_EQ(fs::exists(options.output_directory + "/walls.vtp"), stl_walls) << "walls.vtp exactly with STL walls";
   for (const auto& body : sim.bodies()) {
     const std::string base = options.output_directory + "/bodies/" + body.name;
     EXPECT_TRUE(fs::exists(base + ".csv"));

@@ -2,6 +2,7 @@
 // The output of a run in one directory:
 //   fluid.pvd, fluid_NNNNNN.vtp          the fluid particles at every output time
 //   boundary.pvd, boundary_NNNNNN.vtp    the wall particles, when the scene writes boundaries
+//   walls.vtp                            the surfaces of STL walls (3D), once
 //   diagnostics.csv                      one row per output time (diagnostics_csv.hpp)
 //   bodies/<name>.csv                    each body's kinematics and loads (body_csv.hpp)
 //   bodies/<name>.pvd, <name>_NNNNNN.vtp its particles
