@@ -60,6 +60,7 @@ add_library(impulse
   src/scene/load_output.cpp
   src/scene/geometry.cpp
   src/geometry/closed_surface.cpp
+  src/geometry/prism.cpp
   src/scene/lattice.cpp
   src/scene/expression.cpp
   src/output/vtk_writer.cpp

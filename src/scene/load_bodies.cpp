@@ -42,14 +42,16 @@ void check_extent(JsonObject& o, const Settings<Dim>& s, const Shape<Dim>& shape
 }
 
 Shape<3> read_shape(JsonObject& o, const Settings<3>& s) {
-  if (int(o.has("box")) + int(o.has("sphere")) + int(o.has("cylinder")) + int(o.has("stl")) != 1)
+  const int surfaces = int(o.has("stl")) + int(o.has("prism"));
+  if (int(o.has("box")) + int(o.has("sphere")) + int(o.has("cylinder")) + surfaces != 1)
     throw InputError(s.file, o.path(),
-                     "expected exactly one of \"box\", \"sphere\", \"cylinder\" (its axis along z) or \"stl\", found " +
+                     "expected exactly one of \"box\", \"sphere\", \"cylinder\" (its axis along z), \"stl\" or "
+                     "\"prism\", found " +
                          describe(o.raw()));
   Shape<3> shape;
-  if (o.has("stl")) {
+  if (surfaces) {
     shape.type = Shape<3>::Type::mesh;
-    shape.surface = read_stl_surface(o, "stl");
+    shape.surface = read_closed_surface(o);
     shape.lattice_origin = s.domain.min;  // the fluid's lattice (scene/lattice.hpp)
     check_extent<3>(o, s, shape, {shape.surface->lower(), shape.surface->upper()});
     return shape;
@@ -269,7 +271,10 @@ bodies::Coupled<Dim> read_coupled(JsonObject& o, JsonObject& m, const Shape<Dim>
     c.hinge = hinge;
   }
   if (!bodies::is_convex(shape))
-    throw InputError(s.file, o.path_of(Dim == 2 ? "polygon" : "stl"),
+    throw InputError(s.file,
+                     o.path_of(Dim == 2       ? "polygon"
+                               : o.has("stl") ? "stl"
+                                              : "prism"),
                      "a coupled body must be convex (Bullet collides convex shapes)");
   if constexpr (Dim == 3)
     if (shape.type == Shape<3>::Type::mesh && c.rotation && !c.slide_direction) {
@@ -277,7 +282,7 @@ bodies::Coupled<Dim> read_coupled(JsonObject& o, JsonObject& m, const Shape<Dim>
       const Mat<3> inertia = geometry::enclosed_inertia_per_mass(shape.surface->mesh());
       const Mat<3> products = inertia - Mat<3>(inertia.diagonal().asDiagonal());
       if (products.cwiseAbs().maxCoeff() > 1e-6 * inertia.trace())
-        throw InputError(s.file, o.path_of("stl"),
+        throw InputError(s.file, o.path_of(o.has("stl") ? "stl" : "prism"),
                          "a coupled body that turns needs the scene's axes as its principal axes of inertia, and this "
                          "mesh's products of inertia are not zero (largest " +
                              std::to_string(products.cwiseAbs().maxCoeff()) + " m^2 per kg against moments of " +

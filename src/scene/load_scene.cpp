@@ -119,15 +119,15 @@ void read_fluid(JsonObject& root, Settings<Dim>& s) {
     FluidRegion<Dim> region;
     region.json_path = o.path();
     const bool polygon = Dim == 2 && o.has("polygon");
-    const bool stl = Dim == 3 && o.has("stl");
-    if (int(o.has("box")) + int(polygon) + int(o.has(round)) + int(stl) != 1)
-      throw InputError(s.file, o.path(),
-                       Dim == 2
-                           ? "expected exactly one of \"box\", \"circle\" or \"polygon\", found " + describe(list[k])
-                           : "expected exactly one of \"box\", \"sphere\" or \"stl\", found " + describe(list[k]));
-    if (stl) {
-      region.surface = scene::read_stl_surface(o, "stl");
-      check_inside_domain<Dim>(s, *region.surface, o.path_of("stl"), "fluid region");
+    const int surfaces = Dim == 3 ? int(o.has("stl")) + int(o.has("prism")) : 0;
+    if (int(o.has("box")) + int(polygon) + int(o.has(round)) + surfaces != 1)
+      throw InputError(
+          s.file, o.path(),
+          Dim == 2 ? "expected exactly one of \"box\", \"circle\" or \"polygon\", found " + describe(list[k])
+                   : "expected exactly one of \"box\", \"sphere\", \"stl\" or \"prism\", found " + describe(list[k]));
+    if (surfaces) {
+      region.surface = scene::read_closed_surface(o);
+      check_inside_domain<Dim>(s, *region.surface, o.path_of(o.has("stl") ? "stl" : "prism"), "fluid region");
     } else if (o.has(round)) {
       JsonObject c = o.object(round);
       region.circle =
@@ -172,14 +172,14 @@ void read_walls(JsonObject& root, Settings<Dim>& s) {
     WallSpec<Dim> wall;
     wall.json_path = o.path();
     const bool polyline = Dim == 2 && o.has("polyline");
-    const bool stl = Dim == 3 && o.has("stl");
-    if (int(o.has("tank")) + int(o.has("box")) + int(polyline) + int(stl) != 1)
-      throw InputError(s.file, o.path(),
-                       Dim == 2
-                           ? "expected exactly one of \"tank\", \"box\" or \"polyline\", found " + describe(list[k])
-                           : "expected exactly one of \"tank\", \"box\" or \"stl\", found " + describe(list[k]));
+    const int surfaces = Dim == 3 ? int(o.has("stl")) + int(o.has("prism")) : 0;
+    if (int(o.has("tank")) + int(o.has("box")) + int(polyline) + surfaces != 1)
+      throw InputError(
+          s.file, o.path(),
+          Dim == 2 ? "expected exactly one of \"tank\", \"box\" or \"polyline\", found " + describe(list[k])
+                   : "expected exactly one of \"tank\", \"box\", \"stl\" or \"prism\", found " + describe(list[k]));
     if (o.has("box")) wall.block = read_box<Dim>(o, "box");
-    if (stl) wall.solid = scene::read_stl_surface(o, "stl");
+    if (surfaces) wall.solid = scene::read_closed_surface(o);
     if (o.has("tank")) {
       wall.tank = read_box<Dim>(o, "tank");
       if (s.periodic[1])

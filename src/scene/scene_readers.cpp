@@ -1,7 +1,11 @@
 #include "impulse/scene/scene_readers.hpp"
 
 #include <filesystem>
+#include <memory>
 #include <stdexcept>
+
+#include "impulse/geometry/prism.hpp"
+#include "impulse/scene/geometry.hpp"
 
 namespace impulse::scene {
 
@@ -55,6 +59,24 @@ geometry::SharedSurface read_stl_surface(JsonObject& parent, const std::string& 
   } catch (const std::runtime_error& e) {
     throw InputError(parent.file(), parent.path_of(key), e.what());
   }
+}
+
+geometry::SharedSurface read_prism_surface(JsonObject& parent, const std::string& key) {
+  JsonObject o = parent.object(key);
+  const auto polygon = as_points<2>(o.at("polygon"), o.path_of("polygon"), o.file(), 3);
+  if (polygon_self_intersects(polygon)) o.fail("polygon", "the polygon intersects itself");
+  const auto z = read_numbers(o.at("z"), o.path_of("z"), o.file());
+  if (z.size() != 2 || !(z[1] > z[0])) o.fail("z", "expected [z0, z1] with z1 > z0, found " + describe(o.at("z")));
+  o.finish();
+  try {
+    return std::make_shared<const geometry::ClosedSurface>(geometry::prism_mesh(polygon, z[0], z[1]));
+  } catch (const std::invalid_argument& e) {
+    throw InputError(o.file(), o.path(), e.what());
+  }
+}
+
+geometry::SharedSurface read_closed_surface(JsonObject& o) {
+  return o.has("stl") ? read_stl_surface(o, "stl") : read_prism_surface(o, "prism");
 }
 
 std::map<std::string, double> read_constants(JsonObject c) {

@@ -9,11 +9,15 @@
 #include <memory>
 
 #include "../geometry/stl_files.hpp"
+#include "impulse/geometry/prism.hpp"
 
 using namespace impulse;
 using namespace impulse::bodies;
 
 namespace {
+
+// The section of the solid below y = 2 - x (a 45-degree slope), counter-clockwise.
+const std::vector<Vec<2>> slope_section{{-1.0, -1.5}, {3.0, -1.5}, {3.0, -1.0}, {-1.0, 3.0}};
 
 Shape<2> box(double width, double height) {
   Shape<2> s;
@@ -213,7 +217,7 @@ TEST(BulletWorld3d, MeshBlockOnMeshSlopeSlidesWithCoulombFriction) {
   const double g = 9.81, mu = 0.3, theta = pi / 4.0, dt = 1e-3, offset = 0.005, height = 0.05;
   BulletWorld<3> world(Vec<3>(0.0, -g, 0.0), 1e-3, offset);
   // The solid below y = 2 - x, 2 m deep along z.
-  world.add_static_mesh(test_stl::prism_mesh({{-1.0, -1.5}, {3.0, -1.5}, {3.0, -1.0}, {-1.0, 3.0}}, -1.0, 1.0));
+  world.add_static_mesh(geometry::prism_mesh(slope_section, -1.0, 1.0));
   const Vec<3> normal(std::sin(theta), std::cos(theta), 0.0), down(std::cos(theta), -std::sin(theta), 0.0);
   const Vec<3> on_slope(0.5, 1.5, 0.0), centre = on_slope + (0.5 * height + 2.0 * offset) * normal;
   // A 0.2 x 0.05 x 0.2 m block turned to lie on the slope.

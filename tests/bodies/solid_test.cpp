@@ -10,6 +10,7 @@
 #include <memory>
 
 #include "impulse/bodies/shape.hpp"
+#include "impulse/geometry/prism.hpp"
 
 using namespace impulse;
 using namespace impulse::bodies;
@@ -160,23 +161,8 @@ TEST(Solid, MeshOfABoxIsTheBox) {
 TEST(Solid, NonConvexMeshIsSaidSo) {
   Shape<3> l;
   l.type = Shape<3>::Type::mesh;
-  geometry::SurfaceMesh mesh;
   const std::vector<Vec<2>> outline{{0, 0}, {0.3, 0}, {0.3, 0.1}, {0.1, 0.1}, {0.1, 0.3}, {0, 0.3}};
-  // Extruded 0.2 m along z; caps fanned from the concave corner (3), which sees every vertex.
-  const int n = static_cast<int>(outline.size());
-  for (const double z : {0.0, 0.2})
-    for (const auto& p : outline) mesh.vertices.emplace_back(p.x(), p.y(), z);
-  for (int i = 0; i < n; ++i) {
-    const int j = (i + 1) % n;
-    mesh.triangles.push_back({i, j, n + j});
-    mesh.triangles.push_back({i, n + j, n + i});
-  }
-  for (int k = 0; k < n; ++k) {
-    const int a = (3 + k) % n, b = (3 + k + 1) % n;
-    if (a == 3 || b == 3) continue;
-    mesh.triangles.push_back({3, b, a});
-    mesh.triangles.push_back({n + 3, n + a, n + b});
-  }
+  const geometry::SurfaceMesh mesh = geometry::prism_mesh(outline, 0.0, 0.2);
   ASSERT_EQ(geometry::mesh_defects(mesh), "");
   l.surface = std::make_shared<const geometry::ClosedSurface>(mesh);
   EXPECT_FALSE(is_convex(l));

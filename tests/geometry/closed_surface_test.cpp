@@ -11,6 +11,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "impulse/geometry/prism.hpp"
 #include "stl_files.hpp"
 
 namespace {
@@ -18,6 +19,9 @@ namespace {
 using namespace impulse;
 using geometry::ClosedSurface;
 using geometry::SurfaceMesh;
+
+// The section of the solid below y = 2 - x (a 45-degree slope), counter-clockwise.
+const std::vector<Vec<2>> slope_section{{-1.0, -1.5}, {3.0, -1.5}, {3.0, -1.0}, {-1.0, 3.0}};
 
 const Vec<3> lo(0.1, -0.2, 0.3), hi(0.5, 0.4, 0.5);  // a 0.4 x 0.6 x 0.2 m box
 
@@ -57,7 +61,7 @@ TEST(ClosedSurface, OffsetMeshMovesEveryFaceOut) {
   ASSERT_EQ(box.vertices.size(), larger.vertices.size());
   for (std::size_t v = 0; v < box.vertices.size(); ++v)
     EXPECT_LT((box.vertices[v] - larger.vertices[v]).norm(), 1e-15) << box.vertices[v].transpose();
-  const SurfaceMesh prism = test_stl::prism_mesh({{-1.0, -1.5}, {3.0, -1.5}, {3.0, -1.0}, {-1.0, 3.0}}, -1.0, 1.0);
+  const SurfaceMesh prism = geometry::prism_mesh(slope_section, -1.0, 1.0);
   const SurfaceMesh moved = geometry::offset_mesh(prism, d);
   for (std::size_t f = 0; f < prism.triangles.size(); ++f) {
     const auto& t = prism.triangles[f];
@@ -67,6 +71,20 @@ TEST(ClosedSurface, OffsetMeshMovesEveryFaceOut) {
                          .normalized();
     for (const int v : t) EXPECT_NEAR(n.dot(moved.vertices[static_cast<std::size_t>(v)] - a), d, 1e-14);
   }
+}
+
+// A prism over a concave polygon (an L, given clockwise): closed and facing out, its volume the
+// polygon's area times its length, its centroid the L's at mid-length; a bow tie is refused.
+TEST(ClosedSurface, PrismOverAConcavePolygon) {
+  const std::vector<Vec<2>> clockwise{{0, 0.3}, {0.1, 0.3}, {0.1, 0.1}, {0.3, 0.1}, {0.3, 0}, {0, 0}};
+  const SurfaceMesh l = geometry::prism_mesh(clockwise, -0.1, 0.3);
+  EXPECT_EQ(geometry::mesh_defects(l), "");
+  EXPECT_EQ(l.triangles.size(), 2u * 6u + 2u * 4u);
+  EXPECT_NEAR(geometry::enclosed_volume(l), 0.05 * 0.4, 1e-15);
+  EXPECT_TRUE(geometry::enclosed_centroid(l).isApprox(Vec<3>(0.11, 0.11, 0.1), 1e-13));
+  const std::vector<Vec<2>> bow_tie{{0, 0}, {1, 1}, {1, 0}, {0, 1}};
+  EXPECT_THROW(geometry::prism_mesh(bow_tie, 0.0, 1.0), std::invalid_argument);
+  EXPECT_THROW(geometry::prism_mesh(clockwise, 0.3, 0.3), std::invalid_argument);
 }
 
 TEST(ClosedSurface, DefectsAreNamed) {

@@ -34,22 +34,4 @@ inline geometry::SurfaceMesh box_mesh(const Vec<3>& min, const Vec<3>& max) {
   return bodies::surface(box, (max - min).maxCoeff());
 }
 
-// The prism over a convex polygon (counter-clockwise in x-y) from z0 to z1, facing out.
-inline geometry::SurfaceMesh prism_mesh(const std::vector<Vec<2>>& polygon, double z0, double z1) {
-  geometry::SurfaceMesh mesh;
-  const int n = static_cast<int>(polygon.size());
-  for (const double z : {z0, z1})
-    for (const auto& p : polygon) mesh.vertices.emplace_back(p.x(), p.y(), z);
-  for (int i = 0; i < n; ++i) {
-    const int j = (i + 1) % n;
-    mesh.triangles.push_back({i, j, n + j});
-    mesh.triangles.push_back({i, n + j, n + i});
-  }
-  for (int k = 1; k + 1 < n; ++k) {
-    mesh.triangles.push_back({0, k + 1, k});          // the bottom, facing -z
-    mesh.triangles.push_back({n, n + k, n + k + 1});  // the top, facing +z
-  }
-  return mesh;
-}
-
 }  // namespace impulse::test_stl

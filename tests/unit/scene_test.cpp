@@ -333,6 +333,25 @@ TEST(Scene3d, StlWallAndFluidMakeTheBuiltInBoxesPoints) {
   EXPECT_EQ(sorted(from_stl), sorted(scene::fluid_points(water_box, scene::wall_points(water_box)).position));
 }
 
+// A prism (a 2D polygon extruded along z) is the same closed surface as its STL file: as a fluid
+// region the box's points; a self-intersecting polygon is refused.
+TEST(Scene3d, PrismsAreClosedSurfacesToo) {
+  json prism = minimal_scene_3d(), box = minimal_scene_3d();
+  prism["fluid"][0] = json::parse(R"({"prism": {"polygon": [[0.4, 0], [0.6, 0], [0.6, 0.12], [0.4, 0.12]],
+                                                "z": [0.04, 0.16]}})");
+  box["fluid"][0] = json::parse(R"({"box": {"min": [0.4, 0, 0.04], "max": [0.6, 0.12, 0.16]}})");
+  const auto a = parse_scene<3>(prism, "test.json"), b = parse_scene<3>(box, "test.json");
+  const auto from_prism = scene::fluid_points(a, scene::wall_points(a)).position;
+  EXPECT_EQ(from_prism.size(), 10u * 6u * 6u);
+  EXPECT_EQ(sorted(from_prism), sorted(scene::fluid_points(b, scene::wall_points(b)).position));
+  prism["fluid"][0]["prism"]["polygon"] = json::parse("[[0.4, 0], [0.6, 0.12], [0.6, 0], [0.4, 0.12]]");
+  EXPECT_EQ(error_of_3d(prism), "test.json: /fluid/0/prism/polygon: the polygon intersects itself");
+  prism["fluid"][0]["prism"]["polygon"] = json::parse("[[0.4, 0], [0.6, 0], [0.6, 0.12]]");
+  prism["fluid"][0]["prism"]["z"] = json::parse("[0.16, 0.04]");
+  EXPECT_EQ(error_of_3d(prism),
+            "test.json: /fluid/0/prism/z: expected [z0, z1] with z1 > z0, found the array [0.16,0.04]");
+}
+
 TEST(Scene3d, StlErrorsNameTheFileAndTheKey) {
   geometry::SurfaceMesh open = test_stl::box_mesh(Vec<3>(0.4, 0.0, 0.04), Vec<3>(0.6, 0.12, 0.16));
   open.triangles.pop_back();
@@ -387,13 +406,14 @@ TEST(Scene3d, TwoDimensionalKeysAreRefusedWithAMessage) {
   EXPECT_EQ(error_of_3d(scene), "(no error)");
   scene["walls"][0] = json::parse(R"({"polyline": [[0, 0], [1, 0]]})");
   EXPECT_EQ(error_of_3d(scene),
-            "test.json: /walls/0: expected exactly one of \"tank\", \"box\" or \"stl\", found the object "
+            "test.json: /walls/0: expected exactly one of \"tank\", \"box\", \"stl\" or \"prism\", found the object "
             "{\"polyline\":[[0,0],[1,0]]}");
   scene = minimal_scene_3d();
   scene["bodies"] = json::parse(R"([{"name": "ball", "circle": {"center": [0.5, 0.5], "radius": 0.05}}])");
-  EXPECT_EQ(error_of_3d(scene),
-            "test.json: /bodies/0: expected exactly one of \"box\", \"sphere\", \"cylinder\" (its axis along z) or "
-            "\"stl\", found the object {\"circle\":{\"center\":[0.5,0.5],\"radius\":0.05},\"name\":\"ball\"}");
+  EXPECT_EQ(
+      error_of_3d(scene),
+      "test.json: /bodies/0: expected exactly one of \"box\", \"sphere\", \"cylinder\" (its axis along z), "
+      "\"stl\" or \"prism\", found the object {\"circle\":{\"center\":[0.5,0.5],\"radius\":0.05},\"name\":\"ball\"}");
   scene["bodies"] = json::parse(
       R"([{"name": "ball", "sphere": {"center": [0.5, 0.5, 0.1], "radius": 0.05}, "motion": {"type": "table"}}])");
   EXPECT_EQ(error_of_3d(scene),

@@ -20,6 +20,11 @@ Box<Dim> read_box(JsonObject& parent, const std::string& key);
 // A relative path is relative to the scene file. Unreadable files and meshes that are not the
 // closed, outward surface of a solid are input errors naming the STL file.
 geometry::SharedSurface read_stl_surface(JsonObject& parent, const std::string& key);
+// A 2D polygon extruded along z: "prism": {"polygon": [[x, y], ...], "z": [z0, z1]} (m; the polygon
+// simple, either way round).
+geometry::SharedSurface read_prism_surface(JsonObject& parent, const std::string& key);
+// The closed surface of a 3D wall, fluid region or body: its "stl" or its "prism" (whichever it has).
+geometry::SharedSurface read_closed_surface(JsonObject& o);
 
 // {"name": number, ...}: constants a formula may use.
 std::map<std::string, double> read_constants(JsonObject c);
