@@ -78,19 +78,22 @@ BodyState<Dim> table_state(const Body<Dim>& body, const TableMotion<Dim>& table,
   return s;
 }
 
+// The state `from` turned at omega for dt about the axis through `pivot` (2D: about z): its
+// orientation and centre; velocities as they were.
+template <int Dim>
+BodyState<Dim> turned_about(BodyState<Dim> s, const Vec<Dim>& pivot, const Spin<Dim>& omega, double dt) {
+  s.centre = pivot + rotation(turned(unrotated<Dim>(), omega, dt)) * (s.centre - pivot);
+  s.orientation = turned(s.orientation, omega, dt);
+  return s;
+}
+
 template <int Dim>
 BodyState<Dim> rotation_state(const Body<Dim>& body, const RotationAbout<Dim>& law, double t) {
-  BodyState<Dim> s = body.initial;
-  if constexpr (Dim == 2) {
-    s.orientation = body.initial.orientation + law.angular_velocity * t;
-    s.centre = law.pivot + rotation(law.angular_velocity * t) * (body.initial.centre - law.pivot);
+  BodyState<Dim> s = turned_about(body.initial, law.pivot, law.angular_velocity, t);
+  if constexpr (Dim == 2)
     s.velocity = point_velocity(BodyState<2>{law.pivot, 0.0, Vec<2>::Zero(), law.angular_velocity}, s.centre);
-  } else {
-    s.orientation = turned(body.initial.orientation, law.angular_velocity, t);
-    s.centre =
-        law.pivot + rotation(turned(unrotated<3>(), law.angular_velocity, t)) * (body.initial.centre - law.pivot);
+  else
     s.velocity = spin_cross(law.angular_velocity, Vec<3>(s.centre - law.pivot));
-  }
   s.angular_velocity = law.angular_velocity;
   return s;
 }
@@ -120,10 +123,7 @@ BodyState<Dim> predicted_hinged_state(const Body<Dim>& body, const Coupled<Dim>&
     inertia = a.dot(R * c.inertia.asDiagonal() * R.transpose() * a) + c.mass * across.squaredNorm();
     spin = start.angular_velocity.dot(a);
   }
-  const Spin<Dim> omega = spin * hinge.axis;
-  BodyState<Dim> s = start;
-  s.orientation = turned(start.orientation, omega, dt);
-  s.centre = hinge.pivot + rotation(turned(unrotated<Dim>(), omega, dt)) * r;
+  BodyState<Dim> s = turned_about(start, hinge.pivot, Spin<Dim>(spin * hinge.axis), dt);
   s.angular_velocity = (spin + dt * along / inertia) * hinge.axis;
   s.velocity = spin_cross(s.angular_velocity, Vec<Dim>(s.centre - hinge.pivot));
   return s;

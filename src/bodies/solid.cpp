@@ -100,8 +100,7 @@ bool contains(const Shape3& s, const Vec<3>& x) {
     case Shape3::Type::cylinder:
       return radial_distance(s, x) <= s.radius && std::abs(x.z() - s.center.z()) <= half_length(s);
     case Shape3::Type::mesh:
-      return (x.array() >= s.surface->lower().array()).all() && (x.array() <= s.surface->upper().array()).all() &&
-             s.surface->contains(x);
+      return s.surface->contains(x);
   }
   return false;
 }
@@ -270,26 +269,9 @@ std::vector<Vec<3>> body_points(const Shape3& s, int layers, double dp) {
       }
       break;
     }
-    case Shape3::Type::mesh: {
-      const geometry::ClosedSurface& surface = *s.surface;
-      std::array<long long, 3> first{}, last{};
-      for (int d = 0; d < 3; ++d) {
-        first[d] = static_cast<long long>(std::floor((surface.lower()[d] - s.lattice_origin[d]) / dp - 0.5));
-        last[d] = static_cast<long long>(std::ceil((surface.upper()[d] - s.lattice_origin[d]) / dp - 0.5));
-      }
-      auto index = first;
-      do {
-        const Vec<3> x = s.lattice_origin + (Vec<3>(static_cast<double>(index[0]), static_cast<double>(index[1]),
-                                                    static_cast<double>(index[2]))
-                                                 .array() +
-                                             0.5)
-                                                    .matrix() *
-                                                dp;
-        const double distance = surface.signed_distance(x);
-        if (distance < 0.0 && distance >= -layers * dp) points.push_back(x);
-      } while (next_index(index, first, last));
+    case Shape3::Type::mesh:
+      points = s.surface->lattice_points_within(s.lattice_origin, dp, layers * dp);
       break;
-    }
   }
   return points;
 }

@@ -14,11 +14,14 @@
 #include <Eigen/Geometry>
 #include <Eigen/QR>
 #include <cctype>
+#include <cmath>
 #include <cstdint>
 #include <fstream>
 #include <map>
 #include <stdexcept>
 #include <utility>
+
+#include "impulse/grid_index.hpp"
 
 namespace impulse::geometry {
 
@@ -163,6 +166,23 @@ ClosedSurface::~ClosedSurface() = default;
 double ClosedSurface::signed_distance(const Vec<3>& x) const {
   double point[3] = {x.x(), x.y(), x.z()};
   return distance_->function->EvaluateFunction(point);
+}
+
+std::vector<Vec<3>> ClosedSurface::lattice_points_within(const Vec<3>& origin, double dp, double depth) const {
+  std::array<long long, 3> first{}, last{};
+  for (int d = 0; d < 3; ++d) {
+    first[d] = static_cast<long long>(std::floor((lower_[d] - origin[d]) / dp - 0.5));
+    last[d] = static_cast<long long>(std::ceil((upper_[d] - origin[d]) / dp - 0.5));
+  }
+  std::vector<Vec<3>> points;
+  auto index = first;
+  do {
+    Vec<3> x;
+    for (int d = 0; d < 3; ++d) x[d] = origin[d] + (static_cast<double>(index[d]) + 0.5) * dp;
+    const double distance = signed_distance(x);
+    if (distance < 0.0 && distance >= -depth) points.push_back(x);
+  } while (next_index(index, first, last));
+  return points;
 }
 
 SharedSurface read_stl(const std::string& path, double scale, const Vec<3>& translate) {

@@ -141,29 +141,6 @@ void add_block_points(const Box<Dim>& block, int layers, double dp, std::vector<
   } while (next_index(i, decltype(i){}, last));
 }
 
-// A solid's boundary layers: the points of the scene's lattice (cell centres anchored at the
-// domain's lower corner, as the fluid's) inside the surface and within `layers` spacings of it.
-void add_solid_points(const geometry::ClosedSurface& solid, int layers, double dp, const Vec<3>& origin,
-                      std::vector<Vec<3>>& out) {
-  std::array<long long, 3> first{}, last{};
-  for (int d = 0; d < 3; ++d) {
-    first[d] = static_cast<long long>(std::floor((solid.lower()[d] - origin[d]) / dp - 0.5));
-    last[d] = static_cast<long long>(std::ceil((solid.upper()[d] - origin[d]) / dp - 0.5));
-  }
-  auto index = first;
-  do {
-    const Vec<3> x = origin + (Vec<3>(index[0], index[1], index[2]).array() + 0.5).matrix() * dp;
-    const double distance = solid.signed_distance(x);
-    if (distance < 0.0 && distance >= -layers * dp) out.push_back(x);
-  } while (next_index(index, first, last));
-}
-
-// Whether x lies inside a closed surface, its bounding box tried first.
-bool inside_surface(const geometry::ClosedSurface& surface, const Vec<3>& x) {
-  return (x.array() >= surface.lower().array()).all() && (x.array() <= surface.upper().array()).all() &&
-         surface.contains(x);
-}
-
 // visit(region, p) for each point fluid_points keeps, in its order (x fastest, the last axis
 // slowest), until visit returns false.
 template <int Dim, class Visit>
@@ -224,11 +201,11 @@ void for_each_fluid_point(const Settings<Dim>& s, const std::vector<Vec<Dim>>& w
       if constexpr (Dim == 2)
         if (keep && !region.polygon.empty()) keep = point_in_polygon(p, region.polygon);
       if constexpr (Dim == 3)
-        if (keep && region.surface) keep = inside_surface(*region.surface, p);
+        if (keep && region.surface) keep = region.surface->contains(p);
       keep = keep && taken.insert(key).second && !near_wall.any_within(p, 0.5 * dp);
       for (const auto& wall : s.walls) {
         keep = keep && !(wall.block && wall.block->contains(p));
-        if constexpr (Dim == 3) keep = keep && !(wall.solid && inside_surface(*wall.solid, p));
+        if constexpr (Dim == 3) keep = keep && !(wall.solid && wall.solid->contains(p));
       }
       for (const auto& body : s.bodies) keep = keep && !bodies::contains(body.shape, p);
       if (keep && !visit(region, p)) return;
@@ -258,7 +235,10 @@ std::vector<Vec<Dim>> wall_points(const Settings<Dim>& s) {
     if (wall.tank) add_tank_points<Dim>(*wall.tank, wall.layers, dp, s.periodic, candidates);
     if (wall.block) add_block_points<Dim>(*wall.block, wall.layers, dp, candidates);
     if constexpr (Dim == 3)
-      if (wall.solid) add_solid_points(*wall.solid, wall.layers, dp, s.domain.min, candidates);
+      if (wall.solid) {  // on the fluid's lattice
+        const auto layers = wall.solid->lattice_points_within(s.domain.min, dp, wall.layers * dp);
+        candidates.insert(candidates.end(), layers.begin(), layers.end());
+      }
     if constexpr (Dim == 2)
       for (std::size_t i = 0; i + 1 < wall.polyline.size(); ++i)
         add_layered_segment(wall.polyline[i], wall.polyline[i + 1], wall.solid_on_right, 0, wall.layers, dp,

@@ -271,10 +271,7 @@ bodies::Coupled<Dim> read_coupled(JsonObject& o, JsonObject& m, const Shape<Dim>
     c.hinge = hinge;
   }
   if (!bodies::is_convex(shape))
-    throw InputError(s.file,
-                     o.path_of(Dim == 2       ? "polygon"
-                               : o.has("stl") ? "stl"
-                                              : "prism"),
+    throw InputError(s.file, o.path_of(Dim == 2 ? "polygon" : surface_key(o)),
                      "a coupled body must be convex (Bullet collides convex shapes)");
   if constexpr (Dim == 3)
     if (shape.type == Shape<3>::Type::mesh && c.rotation && !c.slide_direction) {
@@ -282,7 +279,7 @@ bodies::Coupled<Dim> read_coupled(JsonObject& o, JsonObject& m, const Shape<Dim>
       const Mat<3> inertia = geometry::enclosed_inertia_per_mass(shape.surface->mesh());
       const Mat<3> products = inertia - Mat<3>(inertia.diagonal().asDiagonal());
       if (products.cwiseAbs().maxCoeff() > 1e-6 * inertia.trace())
-        throw InputError(s.file, o.path_of(o.has("stl") ? "stl" : "prism"),
+        throw InputError(s.file, o.path_of(surface_key(o)),
                          "a coupled body that turns needs the scene's axes as its principal axes of inertia, and this "
                          "mesh's products of inertia are not zero (largest " +
                              std::to_string(products.cwiseAbs().maxCoeff()) + " m^2 per kg against moments of " +

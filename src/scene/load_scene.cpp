@@ -127,7 +127,7 @@ void read_fluid(JsonObject& root, Settings<Dim>& s) {
                    : "expected exactly one of \"box\", \"sphere\", \"stl\" or \"prism\", found " + describe(list[k]));
     if (surfaces) {
       region.surface = scene::read_closed_surface(o);
-      check_inside_domain<Dim>(s, *region.surface, o.path_of(o.has("stl") ? "stl" : "prism"), "fluid region");
+      check_inside_domain<Dim>(s, *region.surface, o.path_of(scene::surface_key(o)), "fluid region");
     } else if (o.has(round)) {
       JsonObject c = o.object(round);
       region.circle =
@@ -159,8 +159,8 @@ void read_fluid(JsonObject& root, Settings<Dim>& s) {
 }
 
 // Tanks (a floor at the lowest y and side walls, open at the top), boxes (solid blocks), polylines
-// (2D) and solids bounded by closed surfaces (3D). Along a periodic axis a tank has no side walls and spans the domain,
-// so its floor closes on itself.
+// (2D) and solids bounded by closed surfaces (3D). Along a periodic axis a tank has no side walls
+// and spans the domain, so its floor closes on itself.
 template <int Dim>
 void read_walls(JsonObject& root, Settings<Dim>& s) {
   if (!root.has("walls")) return;

@@ -75,8 +75,11 @@ geometry::SharedSurface read_prism_surface(JsonObject& parent, const std::string
   }
 }
 
+std::string surface_key(JsonObject& o) { return o.has("stl") ? "stl" : "prism"; }
+
 geometry::SharedSurface read_closed_surface(JsonObject& o) {
-  return o.has("stl") ? read_stl_surface(o, "stl") : read_prism_surface(o, "prism");
+  const std::string key = surface_key(o);
+  return key == "stl" ? read_stl_surface(o, key) : read_prism_surface(o, key);
 }
 
 std::map<std::string, double> read_constants(JsonObject c) {

@@ -49,13 +49,8 @@ bool inside_wall(const WallSpec<Dim>& wall, const std::array<bool, Dim>& periodi
   if (wall.tank) return inside_tank<Dim>(*wall.tank, periodic, thickness, first_row, x);
   if (wall.block) return inside_block<Dim>(*wall.block, first_row, x);
   if constexpr (Dim == 3)
-    if (wall.solid) {
-      const auto& solid = *wall.solid;
-      if ((x.array() < solid.lower().array()).any() || (x.array() > solid.upper().array()).any()) return false;
-      // Its first row lies between 0 and dp inside, as the surface meets the lattice: a particle
-      // more than dp in has passed it everywhere.
-      return solid.signed_distance(x) < -dp;
-    }
+    if (wall.solid)  // its first row lies 0 to dp in, as the surface meets the lattice: past it everywhere
+      return wall.solid->inside_by(x, dp);
   if constexpr (Dim == 2)
     for (std::size_t i = 0; i + 1 < wall.polyline.size(); ++i) {
       const Vec<2> a = wall.polyline[i], along = wall.polyline[i + 1] - a;

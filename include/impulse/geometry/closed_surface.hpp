@@ -47,7 +47,14 @@ class ClosedSurface {
   // Distance to the nearest point of the surface, m: negative inside, positive outside (the
   // sign of the angle-weighted pseudonormal there). Not safe to call from several threads.
   double signed_distance(const Vec<3>& x) const;
-  bool contains(const Vec<3>& x) const { return signed_distance(x) < 0.0; }
+  // Whether x lies more than `depth` (m) inside; the bounding box is tried first.
+  bool inside_by(const Vec<3>& x, double depth) const {
+    return (x.array() >= lower_.array()).all() && (x.array() <= upper_.array()).all() && signed_distance(x) < -depth;
+  }
+  bool contains(const Vec<3>& x) const { return inside_by(x, 0.0); }
+  // The cell centres of the lattice of spacing dp with a corner at `origin` that lie inside and
+  // at most `depth` (m) from the surface: the boundary layers of a wall or a body.
+  std::vector<Vec<3>> lattice_points_within(const Vec<3>& origin, double dp, double depth) const;
   const SurfaceMesh& mesh() const { return mesh_; }
   const Vec<3>& lower() const { return lower_; }  // bounding box, m
   const Vec<3>& upper() const { return upper_; }

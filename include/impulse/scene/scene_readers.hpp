@@ -23,8 +23,10 @@ geometry::SharedSurface read_stl_surface(JsonObject& parent, const std::string& 
 // A 2D polygon extruded along z: "prism": {"polygon": [[x, y], ...], "z": [z0, z1]} (m; the polygon
 // simple, either way round).
 geometry::SharedSurface read_prism_surface(JsonObject& parent, const std::string& key);
-// The closed surface of a 3D wall, fluid region or body: its "stl" or its "prism" (whichever it has).
+// The closed surface of a 3D wall, fluid region or body: its "stl" or its "prism" (whichever it
+// has; surface_key names it, for messages).
 geometry::SharedSurface read_closed_surface(JsonObject& o);
+std::string surface_key(JsonObject& o);
 
 // {"name": number, ...}: constants a formula may use.
 std::map<std::string, double> read_constants(JsonObject c);
