@@ -6,6 +6,7 @@ function(impulse_test name label)
     IMPULSE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" IMPULSE_BINARY_DIR="${PROJECT_BINARY_DIR}")
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES LABELS ${label})
+  set_property(GLOBAL APPEND PROPERTY impulse_${label}_tests ${name})
 endfunction()
 
 impulse_test(kernels_test unit unit/kernels_test.cpp)
@@ -85,3 +86,8 @@ impulse_test(impulsive_waves_test validation validation/impulsive_waves_test.cpp
 # tests that share the machine with other work do not spin away its cores.
 get_property(impulse_tests DIRECTORY PROPERTY TESTS)
 set_tests_properties(${impulse_tests} PROPERTIES ENVIRONMENT "GOMP_SPINCOUNT=${IMPULSE_SPIN_COUNT}")
+
+# `cmake --build <dir> --target unit_tests` builds only what `ctest -L unit` runs (the sanitizer
+# build in .ci/run needs no more).
+get_property(impulse_unit_tests GLOBAL PROPERTY impulse_unit_tests)
+add_custom_target(unit_tests DEPENDS ${impulse_unit_tests} impulse_cli)
