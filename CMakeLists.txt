@@ -35,6 +35,7 @@ endif()
 
 add_library(impulse
   src/errors.cpp
+  src/thread_governor.cpp
   src/simulation.cpp
   src/checkpoint.cpp
   src/checkpoint_file.cpp
@@ -88,11 +89,7 @@ target_link_libraries(impulse
   PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json
   PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::IOXML VTK::IOGeometry VTK::FiltersCore muparser::muparser PkgConfig::BULLET PkgConfig::HWY impulse_warnings)
 
-# The busy-wait bound of libgomp's threads (GOMP_SPINCOUNT) the program and the tests run with
-# unless the user sets OMP_WAIT_POLICY or GOMP_SPINCOUNT (src/cli/thread_wait.hpp).
-set(IMPULSE_SPIN_COUNT 1000)
-add_executable(impulse_cli src/cli/main.cpp src/cli/thread_wait.cpp)
-target_compile_definitions(impulse_cli PRIVATE IMPULSE_SPIN_COUNT="${IMPULSE_SPIN_COUNT}")
+add_executable(impulse_cli src/cli/main.cpp)
 set_target_properties(impulse_cli PROPERTIES OUTPUT_NAME impulse)
 target_link_libraries(impulse_cli PRIVATE impulse CLI11::CLI11 impulse_warnings)
 

@@ -1,5 +1,6 @@
 #include "impulse/run.hpp"
 
+#include <omp.h>
 #include <sys/resource.h>
 #include <unistd.h>
 
@@ -12,6 +13,7 @@
 #include "impulse/errors.hpp"
 #include "impulse/output/output_series.hpp"
 #include "impulse/output/progress.hpp"
+#include "impulse/thread_governor.hpp"
 
 namespace impulse {
 
@@ -46,6 +48,8 @@ RunSummary run(Simulation<Dim>& sim, const RunOptions& options, std::ostream& lo
     summary.checkpoint_file = checkpoint;
   };
   output::Progress progress(log, !options.quiet, isatty(STDERR_FILENO) == 1, settings.end_time);
+  std::optional<SharedCores> cores;
+  if (options.share_cores) cores.emplace();
 
   const auto start = std::chrono::steady_clock::now();
   double particle_steps = 0.0, particle_evaluations = 0.0;
@@ -64,6 +68,7 @@ RunSummary run(Simulation<Dim>& sim, const RunOptions& options, std::ostream& lo
     while (sim.time() < settings.end_time && (options.max_steps < 0 || sim.step_count() < options.max_steps)) {
       const auto evaluations_before = sim.rate_evaluations();
       sim.step();
+      if (cores) cores->poll();
       particle_steps += static_cast<double>(sim.particles().size());
       particle_evaluations += static_cast<double>(sim.particles().size()) *
                               static_cast<double>(sim.rate_evaluations() - evaluations_before);
@@ -102,6 +107,9 @@ RunSummary run(Simulation<Dim>& sim, const RunOptions& options, std::ostream& lo
     summary.neighbour_entries_per_particle =
         static_cast<double>(sim.neighbours().entries()) / static_cast<double>(summary.particles);
   summary.simulated_time = sim.time();
+  summary.max_threads = cores ? cores->max_threads() : omp_get_max_threads();
+  summary.fewest_threads = cores ? cores->fewest_threads() : summary.max_threads;
+  summary.reduced_thread_seconds = cores ? cores->reduced_seconds() : 0.0;
   summary.particle_steps_per_second = summary.wall_seconds > 0 ? particle_steps / summary.wall_seconds : 0.0;
   summary.particle_force_evaluations_per_second =
       summary.wall_seconds > 0 ? particle_evaluations / summary.wall_seconds : 0.0;
@@ -130,6 +138,13 @@ void print_report(const RunSummary& s, const PassTimers& timers, std::ostream& o
   if (s.neighbour_entries_per_particle > 0) {
     std::snprintf(line, sizeof line, "neighbours: %.1f list entries per particle at the end (within support + skin)\n",
                   s.neighbour_entries_per_particle);
+    out << line;
+  }
+  if (s.reduced_thread_seconds > 0) {
+    std::snprintf(line, sizeof line,
+                  "threads: %d, down to %d for %.2f s of the wall time while other processes used the cores "
+                  "(--fixed-threads keeps %d)\n",
+                  s.max_threads, s.fewest_threads, s.reduced_thread_seconds, s.max_threads);
     out << line;
   }
   out << "time per pass:\n";

@@ -12,6 +12,7 @@ endfunction()
 impulse_test(kernels_test unit unit/kernels_test.cpp)
 impulse_test(neighbours_test unit unit/neighbours_test.cpp)
 impulse_test(parallel_test unit unit/parallel_test.cpp)
+impulse_test(thread_governor_test unit unit/thread_governor_test.cpp)
 impulse_test(eos_test unit unit/eos_test.cpp)
 impulse_test(scene_test unit unit/scene_test.cpp)
 impulse_test(options_test unit unit/options_test.cpp)
@@ -82,10 +83,12 @@ impulse_test(sliding_wedge_3d_test validation validation/sliding_wedge_3d_test.c
 impulse_test(fluid_sampler_test unit diagnostics/fluid_sampler_test.cpp)
 impulse_test(impulsive_waves_test validation validation/impulsive_waves_test.cpp)
 
-# The tests' threads wait as the program's do (src/cli/thread_wait.hpp): a bounded spin, so
-# tests that share the machine with other work do not spin away its cores.
+# The tests step their simulations themselves, without the program's thread governor
+# (thread_governor.hpp), so their threads wait with a bounded spin (about 20 us here) instead of
+# libgomp's milliseconds: tests that share the machine with other work then do not spin away its
+# cores (docs/performance.md, "A shared machine").
 get_property(impulse_tests DIRECTORY PROPERTY TESTS)
-set_tests_properties(${impulse_tests} PROPERTIES ENVIRONMENT "GOMP_SPINCOUNT=${IMPULSE_SPIN_COUNT}")
+set_tests_properties(${impulse_tests} PROPERTIES ENVIRONMENT "GOMP_SPINCOUNT=1000")
 
 # `cmake --build <dir> --target unit_tests` builds only what `ctest -L unit` runs (the sanitizer
 # build in .ci/run needs no more).

@@ -22,6 +22,9 @@ struct RunOptions {
   // Polled after every step; once true the run writes a frame and a checkpoint and returns
   // (the command line sets it on Ctrl-C).
   const std::atomic<bool>* stop_requested = nullptr;
+  // Fewer threads while other processes use the cores, back up to the most when they are free
+  // (thread_governor.hpp; the command line's default).
+  bool share_cores = false;
 };
 
 struct RunSummary {
@@ -33,10 +36,13 @@ struct RunSummary {
   double particle_steps_per_second = 0.0;
   double particle_force_evaluations_per_second = 0.0;
   std::string output_directory;
-  bool interrupted = false;          // stopped on request before the end time
-  std::string checkpoint_file;       // the last checkpoint written, if any
-  double peak_resident_bytes = 0.0;  // the process's peak resident memory (getrusage), bytes
+  bool interrupted = false;                     // stopped on request before the end time
+  std::string checkpoint_file;                  // the last checkpoint written, if any
+  double peak_resident_bytes = 0.0;             // the process's peak resident memory (getrusage), bytes
   double neighbour_entries_per_particle = 0.0;  // of the list at the end (within support + skin)
+  int max_threads = 1;                          // the threads the run had
+  int fewest_threads = 1;                       // the fewest it ran on while sharing the cores
+  double reduced_thread_seconds = 0.0;          // wall seconds on fewer threads than max_threads
 };
 
 // Runs until the end time (or max_steps, or a stop request). A SimulationError is rethrown after

@@ -15,7 +15,6 @@
 #include "impulse/scene/load_scene.hpp"
 #include "impulse/scene/options.hpp"
 #include "impulse/simulation.hpp"
-#include "thread_wait.hpp"
 
 namespace {
 
@@ -123,7 +122,6 @@ int execute(const impulse::Settings<Dim>& settings, const Command& command) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  impulse::cli::bound_thread_wait(argv);
   CLI::App app{"Impulse: weakly compressible SPH for impulsive water waves"};
   app.require_subcommand(1);
 
@@ -139,7 +137,10 @@ int main(int argc, char** argv) {
   run->add_option("scene", scene_file, "scene file (JSON)")->required();
   run->add_option("--out", output_directory, "output directory (default: the scene's /output/directory)");
   run->add_option("--set", overrides, "override a scene value: /json/pointer=value (repeatable)");
-  run->add_option("--threads", threads, "OpenMP threads (default: all cores)")->check(CLI::PositiveNumber);
+  run->add_option("--threads", threads, "OpenMP threads, at most (default: all cores)")->check(CLI::PositiveNumber);
+  bool fixed_threads = false;
+  run->add_flag("--fixed-threads", fixed_threads,
+                "keep all the threads while other processes use the cores (default: run on the cores left free)");
   run->add_option("--max-steps", max_steps, "stop after this many steps (for benchmarks)");
   run->add_flag("--quiet", quiet, "no progress line");
   bool show_pipeline = false;
@@ -166,6 +167,7 @@ int main(int argc, char** argv) {
     command.options.checkpoint_every = checkpoint_every;
     command.options.restart_from = restart_from;
     command.options.stop_requested = &stop_requested;
+    command.options.share_cores = !fixed_threads;
     return std::visit([&](const auto& settings) { return execute(settings, command); },
                       impulse::load_any_scene(scene_file, overrides));
   } catch (const impulse::InputError& e) {
