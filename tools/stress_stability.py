@@ -147,7 +147,8 @@ def run_one(binary, scene, overrides, workdir):
         energy = [float(r["kinetic_energy_J_per_m"]) + float(r["potential_energy_J_per_m"]) for r in rows]
         dts = [float(r["dt_s"]) for r in rows if float(r["dt_s"]) > 0]
         result.update(
-            energy_change=f"{(energy[-1] - energy[0]) / abs(energy[0]):.3e}",
+            # relative; none where the start has no energy (a driven body without gravity)
+            energy_change=f"{(energy[-1] - energy[0]) / abs(energy[0]):.3e}" if energy[0] != 0 else "",
             max_density_deviation=f"{max(float(r['max_density_deviation']) for r in rows):.4f}",
             removed=rows[-1]["removed_particles"],
             leaked=str(max(int(r["fluid_particles_inside_walls"]) + int(r["fluid_particles_inside_bodies"])
