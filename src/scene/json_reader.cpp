@@ -74,6 +74,13 @@ int JsonObject::integer(const std::string& key, int fallback, int lowest, int hi
   return static_cast<int>(x);
 }
 
+bool JsonObject::boolean(const std::string& key, bool fallback) {
+  if (!has(key)) return fallback;
+  const json& v = at(key);
+  if (!v.is_boolean()) fail(key, "expected true or false, found " + describe(v));
+  return v.get<bool>();
+}
+
 std::string JsonObject::string(const std::string& key) {
   const json& v = at(key);
   if (!v.is_string()) fail(key, "expected a string, found " + describe(v));

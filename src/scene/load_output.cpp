@@ -31,11 +31,7 @@ void read_output(JsonObject& root, Settings<Dim>& s) {
       *flag = true;
     }
   }
-  if (o.has("boundaries")) {
-    const json& b = o.at("boundaries");
-    if (!b.is_boolean()) o.fail("boundaries", "expected true or false, found " + describe(b));
-    s.output.write_boundaries = b.get<bool>();
-  }
+  s.output.write_boundaries = o.boolean("boundaries", s.output.write_boundaries);
   if (o.has("free_surface")) {
     JsonObject f = o.object("free_surface");
     FreeSurfaceOutput<Dim> surface;

@@ -46,6 +46,9 @@ void read_viscosity(JsonObject& root, Settings<Dim>& s) {
            "the \"central\" laminar form conserves angular momentum without a correction, and a corrected "
            "gradient would turn its pair force off the line between the particles; use \"none\", or another "
            "\"laminar_form\"");
+  if (v.has("isotropic_weights") && s.laminar_form != fluid::LaminarForm::central)
+    v.fail("isotropic_weights", "applies to the \"central\" laminar form only (\"laminar_form\": \"central\")");
+  s.isotropic_weights = v.boolean("isotropic_weights", false);
   only_for("correction_min_reciprocal_condition", s.correction != fluid::CorrectionMode::none,
            "corrected (\"correction\": \"bonet_lok\" or \"bonet_lok_all\")");
   s.correction_min_reciprocal_condition = v.number("correction_min_reciprocal_condition", 0.1);

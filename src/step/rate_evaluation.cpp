@@ -16,11 +16,12 @@ namespace {
 
 // Which passes run before and as the pair pass.
 struct RatePasses {
-  bool corrected;       // a Bonet-Lok correction is on
-  bool matrices_first;  // L_a in a pass of its own (artificial viscosity, every gradient corrected)
-  bool viscous_stress;  // velocity gradient and tau/rho before the pair pass (SPS, stress form)
-  bool fused_lo_shao;   // the corrected Lo & Shao term sums L_a inside the pair pass
-  bool eddy_viscosity;  // velocity gradient, nu_t and k before the pair pass (central form + SPS)
+  bool corrected;          // a Bonet-Lok correction is on
+  bool matrices_first;     // L_a in a pass of its own (artificial viscosity, every gradient corrected)
+  bool viscous_stress;     // velocity gradient and tau/rho before the pair pass (SPS, stress form)
+  bool fused_lo_shao;      // the corrected Lo & Shao term sums L_a inside the pair pass
+  bool eddy_viscosity;     // velocity gradient, nu_t and k before the pair pass (central form + SPS)
+  bool isotropic_weights;  // the central form's pair weights before the pair pass
 };
 
 template <int Dim>
@@ -32,7 +33,8 @@ RatePasses rate_passes(const Methods<Dim>& m) {
           .matrices_first = m.corrected() && !stress_models && !lo_shao,
           .viscous_stress = stress_models,
           .fused_lo_shao = m.corrected() && lo_shao,
-          .eddy_viscosity = std::holds_alternative<fluid::CentralSpsViscosity>(m.viscosity)};
+          .eddy_viscosity = std::holds_alternative<fluid::CentralSpsViscosity>(m.viscosity),
+          .isotropic_weights = m.settings.isotropic_weights};
 }
 
 template <int Dim>
@@ -71,6 +73,18 @@ void eddy_viscosity(State<Dim>& s, const Methods<Dim>& m, std::span<const Vec<Di
 }
 
 template <int Dim>
+void isotropic_weights(State<Dim>& s, const Methods<Dim>& m) {
+  auto& p = s.particles;
+  s.scratch.isotropic_weights.resize(p.size());
+  s.correction_fallbacks = std::visit(
+      [&](const auto& kernel, const auto& space) {
+        return fluid::isotropic_weights<Dim>(kernel, space, s.neighbours, p.position, p.mass, p.density, {},
+                                             s.scratch.isotropic_weights);
+      },
+      m.kernel, m.space);
+}
+
+template <int Dim>
 fluid::RatesInput<Dim> rates_input(const State<Dim>& s, std::span<const Vec<Dim>> viscous_velocity) {
   const auto& p = s.particles;
   fluid::RatesInput<Dim> in{p.position,    p.velocity, p.density, p.pressure,
@@ -79,6 +93,7 @@ fluid::RatesInput<Dim> rates_input(const State<Dim>& s, std::span<const Vec<Dim>
   in.sps_stress = s.scratch.viscous_stress;
   in.eddy_viscosity = s.scratch.eddy_viscosity;
   in.sps_isotropic = s.scratch.sps_isotropic;
+  in.isotropic_weights = s.scratch.isotropic_weights;
   return in;
 }
 
@@ -98,7 +113,8 @@ fluid::vector::Precision precision(const Methods<Dim>& m) {
 }
 template <int Dim>
 bool vector_pair_pass(const Methods<Dim>& m) {
-  return m.settings.vector_pair_passes && fluid::vector::covers(m.viscosity, m.correction, precision(m));
+  return m.settings.vector_pair_passes && !m.settings.isotropic_weights &&
+         fluid::vector::covers(m.viscosity, m.correction, precision(m));
 }
 template <int Dim>
 bool vector_continuity(const Methods<Dim>& m) {
@@ -192,8 +208,12 @@ std::vector<Stage> rate_evaluation(State<Dim>& s, const Methods<Dim>& m, const b
   if (passes.eddy_viscosity)
     out.push_back({"eddy viscosity", kernel + ", velocity gradient uncorrected, " + variant_name(m.viscosity),
                    [&s, &m, wall_velocity] { eddy_viscosity(s, m, wall_velocity()); }});
-  const std::string pair = kernel + ", " + variant_name(m.viscosity) + ", " + variant_name(m.correction) + ", " +
-                           variant_name(m.space) + ", " + variant_name(m.diffusion) + ", " +
+  if (passes.isotropic_weights)
+    out.push_back({"isotropic weights", kernel + ", pair weights of the central form (Shepard sum 0.85-0.97: blended)",
+                   [&s, &m] { isotropic_weights(s, m); }});
+  const std::string pair = kernel + ", " + variant_name(m.viscosity) + (passes.isotropic_weights ? " weighted" : "") +
+                           ", " + variant_name(m.correction) + ", " + variant_name(m.space) + ", " +
+                           variant_name(m.diffusion) + ", " +
                            lanes_description(!passes.fused_lo_shao && vector_pair_pass(m), precision(m));
   if (passes.fused_lo_shao)
     out.push_back({"density rate + forces (with Bonet-Lok)", pair,

@@ -140,6 +140,12 @@ INSTANTIATE_TEST_SUITE_P(
                  "test.json: /viscosity/correction: the \"central\" laminar form conserves angular momentum without a "
                  "correction, and a corrected gradient would turn its pair force off the line between the particles; "
                  "use \"none\", or another \"laminar_form\""},
+        BadInput{"weights_with_lo_shao", "/viscosity", R"({"model": "laminar", "isotropic_weights": true})",
+                 "test.json: /viscosity/isotropic_weights: applies to the \"central\" laminar form only "
+                 "(\"laminar_form\": \"central\")"},
+        BadInput{"weights_not_bool", "/viscosity",
+                 R"({"model": "laminar", "laminar_form": "central", "isotropic_weights": 1})",
+                 "test.json: /viscosity/isotropic_weights: expected true or false, found the number 1"},
         BadInput{"bad_formula", "/fluid/0/velocity", R"(["-100*x", "100*(y"])",
                  "test.json: /fluid/0/velocity/1: cannot parse the formula \"100*(y\": Missing parenthesis (at "
                  "character 6; names available: x, y)"},

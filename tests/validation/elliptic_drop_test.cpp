@@ -13,9 +13,9 @@
 #include <cstdio>
 
 #include "impulse/scene/load_scene.hpp"
-#include "validation_scene.hpp"
 #include "impulse/simulation.hpp"
 #include "reference_csv.hpp"
+#include "validation_scene.hpp"
 
 using namespace impulse;
 
@@ -74,8 +74,8 @@ TEST_P(EllipticDrop, SemiMajorAxisFollowsTheExactSolution) {
     const double w = (time - t[k - 1]) / (t[k] - t[k - 1]);
     return series[k - 1] + w * (series[k] - series[k - 1]);
   };
-  std::printf("%s: %zu particles, %lld steps to %.4f s, %lld Bonet-Lok fallbacks at the end\n", GetParam().label().c_str(),
-              sim.particles().size(), static_cast<long long>(sim.step_count()), sim.time(),
+  std::printf("%s: %zu particles, %lld steps to %.4f s, %lld Bonet-Lok fallbacks at the end\n",
+              GetParam().label().c_str(), sim.particles().size(), static_cast<long long>(sim.step_count()), sim.time(),
               static_cast<long long>(sim.correction_fallbacks()));
   for (std::size_t k = 0; k < exact["t_s"].size(); ++k) {
     const double time = std::stod(exact["t_s"][k]);
@@ -98,4 +98,7 @@ TEST_P(EllipticDrop, SemiMajorAxisFollowsTheExactSolution) {
 INSTANTIATE_TEST_SUITE_P(Variants, EllipticDrop,
                          ::testing::Values(Variant{"elliptic_drop_artificial_2d", {}},
                                            Variant{"elliptic_drop_laminar_2d", {}}, Variant{"elliptic_drop_2d", {}},
-                                           Variant{"elliptic_drop_laminar_2d", {"/viscosity/laminar_form=central"}}));
+                                           Variant{"elliptic_drop_laminar_2d", {"/viscosity/laminar_form=central"}},
+                                           Variant{"elliptic_drop_laminar_2d",
+                                                   {"/viscosity/laminar_form=central",
+                                                    "/viscosity/isotropic_weights=true"}}));

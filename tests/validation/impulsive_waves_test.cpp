@@ -15,9 +15,9 @@
 
 #include "impulse/diagnostics/fluid_sampler.hpp"
 #include "impulse/scene/load_scene.hpp"
-#include "validation_scene.hpp"
 #include "impulse/simulation.hpp"
 #include "reference_csv.hpp"
+#include "validation_scene.hpp"
 
 using namespace impulse;
 
@@ -46,8 +46,8 @@ diagnostics::FluidSampler<2> sampler_of(const Simulation<2>& sim) {
 
 TEST(CylinderEntry, CoupledPenetrationFollowsTheExperiment) {
   const double dp = 0.005, diameter = 0.11, still_level = 0.31;
-  const auto settings =
-      validation::load(IMPULSE_SOURCE_DIR "/scenes/cylinder_entry_2d.json", {"/particle_spacing=" + std::to_string(dp)});
+  const auto settings = validation::load(IMPULSE_SOURCE_DIR "/scenes/cylinder_entry_2d.json",
+                                         {"/particle_spacing=" + std::to_string(dp)});
   const auto experiment =
       reference::read_reference_csv(IMPULSE_SOURCE_DIR "/tests/data/greenhow_lin1983_half_buoyant_penetration_exp.csv");
   const auto t_experiment = column(experiment, "t_after_impact_s"),
@@ -194,6 +194,13 @@ TEST(ScottRussell, DISABLED_OtherLaminarForms) {
     expect_solitary_celerity(form);
   }
 }
+// Long, likewise: the central form with its isotropic pair weights.
+//   ./build/tests/impulsive_waves_test --gtest_also_run_disabled_tests --gtest_filter='*WeightedCentralForm*'
+const std::vector<std::string> weighted_central_sps = {"/viscosity/laminar_form=central", "/viscosity/correction=none",
+                                                       "/viscosity/isotropic_weights=true"};
+TEST(ScottRussell, DISABLED_WeightedCentralForm) { expect_solitary_celerity(weighted_central_sps); }
+TEST(SlidingWedge, DISABLED_WeightedCentralForm) { expect_surface_extremes(weighted_central_sps); }
+
 TEST(SlidingWedge, DISABLED_OtherLaminarForms) {
   for (const auto& form : other_laminar_forms) {
     std::printf("%s, %s:\n", form[0].c_str(), form[1].c_str());

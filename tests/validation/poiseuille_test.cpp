@@ -9,8 +9,8 @@
 #include <cstdio>
 
 #include "impulse/scene/load_scene.hpp"
-#include "validation_scene.hpp"
 #include "impulse/simulation.hpp"
+#include "validation_scene.hpp"
 
 using namespace impulse;
 
@@ -72,17 +72,30 @@ TEST(Poiseuille, CentralFormMatchesTheExactSolution) {
   EXPECT_LT(e.rms, 0.02);
 }
 
+// The central form with its isotropic pair weights at the scene's h = 1.3 dp: the weights make
+// the lattice's fourth moments isotropic, so the anisotropy above is gone.
+const std::vector<std::string> weighted_central_form = {"/viscosity/laminar_form=central",
+                                                        "/viscosity/isotropic_weights=true"};
+
+TEST(Poiseuille, WeightedCentralFormMatchesTheExactSolution) {
+  const ProfileErrors e = steady_profile_errors(weighted_central_form);
+  EXPECT_LT(std::abs(e.centre), 0.02);
+  EXPECT_LT(e.rms, 0.02);
+}
+
 // Long (minutes; not in the default run): the central form at dp = H/20, H/40, H/80 with h/dp
-// fixed, and the observed order of the centre-line error.
+// fixed, unweighted at h = 2.5 dp and weighted at the scene's 1.3 dp, and the observed order of
+// the centre-line error.
 //   ./build/tests/poiseuille_test --gtest_also_run_disabled_tests --gtest_filter='*ThreeSpacings*'
-TEST(Poiseuille, DISABLED_CentralFormAtThreeSpacings) {
+void three_spacings(const std::vector<std::string>& form) {
   std::vector<double> errors;
   for (const double dp : {0.005, 0.0025, 0.00125}) {
-    std::vector<std::string> overrides = central_form;
+    std::vector<std::string> overrides = form;
     overrides.push_back("/particle_spacing=" + std::to_string(dp));
     if (dp > 0.004)  // the periodic cell must hold three kernel reaches
-      overrides.insert(overrides.end(), {"/domain/max=[0.1, 0.1]", "/fluid/0/box/max=[0.1, 0.1]",
-                                         "/walls/0/polyline=[[0, 0], [0.1, 0]]", "/walls/1/polyline=[[0, 0.1], [0.1, 0.1]]"});
+      overrides.insert(overrides.end(),
+                       {"/domain/max=[0.1, 0.1]", "/fluid/0/box/max=[0.1, 0.1]", "/walls/0/polyline=[[0, 0], [0.1, 0]]",
+                        "/walls/1/polyline=[[0, 0.1], [0.1, 0.1]]"});
     const ProfileErrors e = steady_profile_errors(overrides);
     EXPECT_LT(std::abs(e.centre), 0.02) << "dp = " << dp;
     errors.push_back(std::abs(e.centre));
@@ -90,3 +103,6 @@ TEST(Poiseuille, DISABLED_CentralFormAtThreeSpacings) {
   std::printf("observed order of the centre-line error: %.2f (H/20 to H/40), %.2f (H/40 to H/80)\n",
               std::log2(errors[0] / errors[1]), std::log2(errors[1] / errors[2]));
 }
+
+TEST(Poiseuille, DISABLED_CentralFormAtThreeSpacings) { three_spacings(central_form); }
+TEST(Poiseuille, DISABLED_WeightedCentralFormAtThreeSpacings) { three_spacings(weighted_central_form); }

@@ -22,8 +22,8 @@
 
 #include "impulse/diagnostics/conservation.hpp"
 #include "impulse/scene/load_scene.hpp"
-#include "validation_scene.hpp"
 #include "impulse/simulation.hpp"
+#include "validation_scene.hpp"
 
 using namespace impulse;
 
@@ -70,18 +70,31 @@ TEST(SpinningDisc, ArtificialViscosityKeepsAngularMomentumToRoundOff) {
   EXPECT_LT(artificial, 1e-12);
 }
 
-TEST(SpinningDisc, CentralFormKeepsAngularMomentumToRoundOff) {
+namespace {
+
+void expect_central_form_keeps_angular_momentum(bool weighted) {
   const std::vector<std::string> slow = {"/fluid/0/constants/omega=0.5"};
   for (const char* model : {"laminar", "laminar_sps"})
     for (const int threads : {1, 2}) {
       omp_set_num_threads(threads);
-      std::vector<std::string> central = {std::string("/viscosity/model=") + model, "/viscosity/laminar_form=central"};
+      std::vector<std::string> central = {std::string("/viscosity/model=") + model, "/viscosity/laminar_form=central",
+                                          std::string("/viscosity/isotropic_weights=") + (weighted ? "true" : "false")};
       const double fast = angular_momentum_drift(central, 1.0);
       central.insert(central.end(), slow.begin(), slow.end());
       const double slow_drift = angular_momentum_drift(central, 2.0);
-      std::printf("spinning disc, central form, %s, %d thread(s): |dL|/L %.3e (omega 5 rad/s, 1 s), %.3e (0.5 rad/s, 2 s)\n",
-                  model, threads, fast, slow_drift);
+      std::printf(
+          "spinning disc, central form%s, %s, %d thread(s): |dL|/L %.3e (omega 5 rad/s, 1 s), %.3e (0.5 rad/s, 2 s)\n",
+          weighted ? " with isotropic weights" : "", model, threads, fast, slow_drift);
       EXPECT_LT(fast, 1e-12) << model << ", " << threads << " thread(s)";
       EXPECT_LT(slow_drift, 1e-12) << model << ", " << threads << " thread(s)";
     }
+  omp_set_num_threads(omp_get_num_procs());
+}
+
+}  // namespace
+
+TEST(SpinningDisc, CentralFormKeepsAngularMomentumToRoundOff) { expect_central_form_keeps_angular_momentum(false); }
+// The weights change each pair force's size, not its direction: still central, still exact.
+TEST(SpinningDisc, WeightedCentralFormKeepsAngularMomentumToRoundOff) {
+  expect_central_form_keeps_angular_momentum(true);
 }

@@ -14,8 +14,8 @@
 
 #include "impulse/diagnostics/conservation.hpp"
 #include "impulse/scene/load_scene.hpp"
-#include "validation_scene.hpp"
 #include "impulse/simulation.hpp"
+#include "validation_scene.hpp"
 
 using namespace impulse;
 
@@ -58,16 +58,16 @@ namespace {
 
 // The central form at h = 2.5 dp: at the scene's 2 dp the early decay is 6 % fast, while the
 // particles still stand on the initial lattice, whose fourth kernel moments are anisotropic
-// (docs/validation.md).
-void expect_central_form_decay(double dp) {
+// (docs/validation.md). With its isotropic pair weights it runs at the scene's h.
+void expect_central_form_decay(double dp, bool weighted) {
   const double nu = 0.01, k = 2.0 * pi, exact_rate = 2.0 * nu * k * k;
   const std::vector<double> times{0.2, 0.5, 1.0};
   std::size_t particles = 0;
-  const auto rates = decay_rates(
-      {"/viscosity/laminar_form=central", "/smoothing_length_ratio=2.5", "/particle_spacing=" + std::to_string(dp)},
-      times, particles);
-  std::printf("Taylor-Green, central form, h = 2.5 dp, %zu particles, exact 2 nu k^2 = %.4f 1/s; decay rate from t = 0:\n",
-              particles, exact_rate);
+  std::vector<std::string> overrides{"/viscosity/laminar_form=central", "/particle_spacing=" + std::to_string(dp)};
+  overrides.push_back(weighted ? "/viscosity/isotropic_weights=true" : "/smoothing_length_ratio=2.5");
+  const auto rates = decay_rates(overrides, times, particles);
+  std::printf("Taylor-Green, central form, %s, %zu particles, exact 2 nu k^2 = %.4f 1/s; decay rate from t = 0:\n",
+              weighted ? "weighted, h = 2 dp" : "h = 2.5 dp", particles, exact_rate);
   for (std::size_t i = 0; i < times.size(); ++i) {
     std::printf("  to t = %.1f s: %.4f 1/s (%+.2f %%) with shifting\n", times[i], rates[i],
                 100 * (rates[i] / exact_rate - 1));
@@ -77,10 +77,14 @@ void expect_central_form_decay(double dp) {
 
 }  // namespace
 
-TEST(TaylorGreen, CentralFormVelocityDecayRate) { expect_central_form_decay(0.02); }
+TEST(TaylorGreen, CentralFormVelocityDecayRate) { expect_central_form_decay(0.02, false); }
+TEST(TaylorGreen, WeightedCentralFormVelocityDecayRate) { expect_central_form_decay(0.02, true); }
 
 // Long (minutes; not in the default run): the same at dp = L/25 and L/100.
 //   ./build/tests/taylor_green_test --gtest_also_run_disabled_tests --gtest_filter='*ThreeSpacings*'
 TEST(TaylorGreen, DISABLED_CentralFormAtThreeSpacings) {
-  for (const double dp : {0.04, 0.01}) expect_central_form_decay(dp);
+  for (const double dp : {0.04, 0.01}) expect_central_form_decay(dp, false);
+}
+TEST(TaylorGreen, DISABLED_WeightedCentralFormAtThreeSpacings) {
+  for (const double dp : {0.04, 0.01}) expect_central_form_decay(dp, true);
 }

@@ -24,6 +24,7 @@
 #include "impulse/fluid/bonet_lok.hpp"
 #include "impulse/fluid/central_viscosity.hpp"
 #include "impulse/fluid/density_diffusion.hpp"
+#include "impulse/fluid/isotropic_weights.hpp"
 #include "impulse/fluid/pair.hpp"
 #include "impulse/fluid/viscosity.hpp"
 #include "impulse/kernels.hpp"
@@ -41,11 +42,12 @@ struct RatesInput {
   std::span<const double> sound_speed;
   std::span<const double> mass;
   std::span<const Kind> kind;
-  std::span<const Vec<Dim>> viscous_velocity;   // what the viscous terms see (walls mirrored or not)
-  std::span<const Mat<Dim>> correction = {};    // L_a, when a correction is on
-  std::span<const Mat<Dim>> sps_stress = {};    // tau/rho, for SPS and the stress form
-  std::span<const double> eddy_viscosity = {};  // nu_t, m^2/s, for the central form with SPS
-  std::span<const double> sps_isotropic = {};   // k = (2/3) C_I Delta^2 |S|^2, m^2/s^2, likewise
+  std::span<const Vec<Dim>> viscous_velocity;            // what the viscous terms see (walls mirrored or not)
+  std::span<const Mat<Dim>> correction = {};             // L_a, when a correction is on
+  std::span<const Mat<Dim>> sps_stress = {};             // tau/rho, for SPS and the stress form
+  std::span<const double> eddy_viscosity = {};           // nu_t, m^2/s, for the central form with SPS
+  std::span<const double> sps_isotropic = {};            // k = (2/3) C_I Delta^2 |S|^2, m^2/s^2, likewise
+  std::span<const Quartic<Dim>> isotropic_weights = {};  // A_a, for the central forms when on
 };
 
 template <int Dim>
@@ -103,6 +105,20 @@ inline Vec<Dim> viscous_acceleration(const StressViscosity&, const Pair<Dim>& p,
   return p.mass_b * (stress * p.grad_w);
 }
 
+// The central form's pair weight w_ab (isotropic_weights.hpp), 1 when the weights are off.
+template <int Dim>
+inline double central_weight(const Pair<Dim>& p, const RatesInput<Dim>& in, std::size_t a, std::size_t b) {
+  return in.isotropic_weights.empty()
+             ? 1.0
+             : pair_weight<Dim>(in.isotropic_weights[a], in.isotropic_weights[b], p.r_ab, p.r2);
+}
+
+template <int Dim>
+inline Vec<Dim> viscous_acceleration(const CentralViscosity& model, const Pair<Dim>& p, const RatesInput<Dim>& in,
+                                     std::size_t a, std::size_t b) {
+  return CentralViscosity::acceleration(p, central_weight(p, in, a, b) * model.kinematic_viscosity);
+}
+
 // The central laminar term with nu0 + the pair's mean eddy viscosity, and the isotropic SPS
 // stress as a pressure (central_viscosity.hpp).
 template <int Dim>
@@ -110,7 +126,8 @@ inline Vec<Dim> viscous_acceleration(const CentralSpsViscosity& model, const Pai
                                      std::size_t a, std::size_t b) {
   const double pair_viscosity = model.laminar.kinematic_viscosity + 0.5 * (in.eddy_viscosity[a] + in.eddy_viscosity[b]);
   const double isotropic = in.sps_isotropic[a] / p.density_a + in.sps_isotropic[b] / p.density_b;
-  return CentralViscosity::acceleration(p, pair_viscosity) - (p.mass_b * isotropic) * p.grad_w;
+  return CentralViscosity::acceleration(p, central_weight(p, in, a, b) * pair_viscosity) -
+         (p.mass_b * isotropic) * p.grad_w;
 }
 
 // The continuity equation alone (eq. 6, with the density diffusion term when on), for the

@@ -30,6 +30,7 @@ class JsonObject {
   double positive(const std::string& key);
   double positive(const std::string& key, double fallback);
   int integer(const std::string& key, int fallback, int lowest, int highest);
+  bool boolean(const std::string& key, bool fallback);
   std::string string(const std::string& key);
   std::string string(const std::string& key, const std::string& fallback);
   std::string choice(const std::string& key, const std::vector<std::string>& allowed, const std::string& fallback);

@@ -150,6 +150,7 @@ struct Settings {
   double artificial_alpha = 0.01;
   double kinematic_viscosity = 1e-6;  // nu0, m^2/s (laminar, laminar_sps)
   fluid::LaminarForm laminar_form = fluid::LaminarForm::lo_shao;
+  bool isotropic_weights = false;       // the central form's pair weights (fluid/isotropic_weights.hpp)
   bool mirrored_wall_velocity = false;  // laminar models: Adami et al. (2012) no-slip walls
   // How wall and body particles get their pressure: the continuity equation (dynamic, Crespo et
   // al. 2007) or extrapolation from the fluid (Adami et al. 2012).

@@ -8,6 +8,7 @@
 
 #include "impulse/bodies/body.hpp"
 #include "impulse/bodies/bullet_world.hpp"
+#include "impulse/fluid/isotropic_weights.hpp"
 #include "impulse/integrators/snapshot.hpp"
 #include "impulse/neighbours/neighbour_list.hpp"
 #include "impulse/particles.hpp"
@@ -18,16 +19,17 @@ namespace impulse {
 // carried from one step to the next, so never reordered or checkpointed.
 template <int Dim>
 struct Scratch {
-  std::vector<Vec<Dim>> viscous_velocity;       // mirrored walls: the velocity the viscous terms see
-  std::vector<Vec<Dim>> boundary_acceleration;  // extrapolated boundary pressure with bodies
-  std::vector<Mat<Dim>> correction_matrices;    // L_a, with a Bonet-Lok correction
-  std::vector<Mat<Dim>> velocity_gradient;      // SPS, the stress form, vorticity output
-  std::vector<Mat<Dim>> viscous_stress;         // tau/rho, SPS and the stress form
-  std::vector<double> eddy_viscosity;           // nu_t, the central form with SPS
-  std::vector<double> sps_isotropic;            // k = (2/3) C_I Delta^2 |S|^2, likewise
-  std::vector<Vec<Dim>> shift;                  // particle shifting
-  std::vector<double> filtered_density;         // the Shepard filter's result
-  std::vector<double> formula_arguments;        // x, y (, z) for the body-force formulas
+  std::vector<Vec<Dim>> viscous_velocity;              // mirrored walls: the velocity the viscous terms see
+  std::vector<Vec<Dim>> boundary_acceleration;         // extrapolated boundary pressure with bodies
+  std::vector<Mat<Dim>> correction_matrices;           // L_a, with a Bonet-Lok correction
+  std::vector<Mat<Dim>> velocity_gradient;             // SPS, the stress form, vorticity output
+  std::vector<Mat<Dim>> viscous_stress;                // tau/rho, SPS and the stress form
+  std::vector<double> eddy_viscosity;                  // nu_t, the central form with SPS
+  std::vector<double> sps_isotropic;                   // k = (2/3) C_I Delta^2 |S|^2, likewise
+  std::vector<fluid::Quartic<Dim>> isotropic_weights;  // A_a, the central form's pair weights
+  std::vector<Vec<Dim>> shift;                         // particle shifting
+  std::vector<double> filtered_density;                // the Shepard filter's result
+  std::vector<double> formula_arguments;               // x, y (, z) for the body-force formulas
 };
 
 template <int Dim>
