@@ -174,8 +174,8 @@ TEST(CentralViscosity, ApproximatesTheLaplacianAndTheBulkTermAsTheKernelWidens) 
 }
 
 // With the isotropic pair weights (isotropic_weights.hpp) the central term is nu (Laplacian(v) +
-// 2 grad div v) to round-off on the lattice's interior at any h, for the same three fields, and
-// at the patch's cut edge it is no worse than the unweighted term.
+// 2 grad div v) to round-off on the lattice's interior at any h, for the same three fields. Near
+// the patch's cut edge and on jittered particles the figures of both are printed.
 TEST(CentralViscosity, IsotropicWeightsMakeTheLatticeExact) {
   const double nu = 1e-3;
   struct Field {
@@ -227,8 +227,66 @@ TEST(CentralViscosity, IsotropicWeightsMakeTheLatticeExact) {
         }
         std::printf("jitter %.1f, h = %.1f dp, %s: interior %.3e (unweighted %.3e), near the edge %.3e (%.3e)\n",
                     jitter, h_over_dp, field.name, interior, interior_plain, edge, edge_plain);
+        // On disordered particles the error is the disorder's, for either; printed, not held.
+        if (jitter == 0.0) EXPECT_LT(interior, 1e-10) << field.name << ", h = " << h_over_dp << " dp";
       }
     }
+  }
+}
+
+// The same in 3D: 15 monomials, a cubic lattice at h = 1.3 dp, a divergence-free shear and a
+// field with a divergence.
+TEST(CentralViscosity, IsotropicWeightsMakeTheLatticeExactIn3D) {
+  const double nu = 1e-3, dp = 0.01;
+  const int n = 16;
+  const kernels::CubicSpline<3> kernel{1.3 * dp};
+  const boundaries::OpenSpace<3> space;
+  ParticleSet<3> p;
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i)
+        p.add(Vec<3>((i + 0.5) * dp, (j + 0.5) * dp, (k + 0.5) * dp), Vec<3>::Zero(), 1000.0, 1000.0 * dp * dp * dp,
+              Kind::fluid);
+  NeighbourList<3> neighbours(Vec<3>::Zero(), Vec<3>::Constant(n * dp), kernel.support_radius(), 0.0);
+  p.permute(neighbours.cell_order(p.position));
+  neighbours.build(p.position);
+  std::vector<fluid::Quartic<3>> weights(p.size());
+  fluid::isotropic_weights<3>(kernel, space, neighbours, p.position, p.mass, p.density, {}, weights);
+  struct Field {
+    const char* name;
+    Vec<3> (*velocity)(const Vec<3>&);
+    Vec<3> exact;  // nu (Laplacian v + 2 grad div v) / nu
+  };
+  const Field fields[] = {
+      {"u = y^2", [](const Vec<3>& x) { return Vec<3>(x.y() * x.y(), 0.0, 0.0); }, Vec<3>(2, 0, 0)},
+      // div v = 2 z - x: Laplacian (0, 0, 4), 2 grad div = (-2, 0, 4)
+      {"w = x^2 + z^2 - x z",
+       [](const Vec<3>& x) { return Vec<3>(0.0, 0.0, x.x() * x.x() + x.z() * x.z() - x.x() * x.z()); },
+       Vec<3>(-2, 0, 8)},
+  };
+  for (const Field& field : fields) {
+    for (std::size_t i = 0; i < p.size(); ++i) p.velocity[i] = field.velocity(p.position[i]);
+    std::vector<double> drho(p.size()), signal(p.size());
+    std::vector<Vec<3>> plain(p.size()), weighted(p.size());
+    fluid::RatesInput<3> in{p.position, p.velocity, p.density, p.pressure, p.sound_speed, p.mass, p.kind, p.velocity};
+    fluid::continuity_and_momentum<3, fluid::NoCorrection>(kernel, fluid::CentralViscosity{nu}, space, neighbours, in,
+                                                           Vec<3>::Zero(), fluid::RatesOutput<3>{drho, plain, signal});
+    in.isotropic_weights = weights;
+    fluid::continuity_and_momentum<3, fluid::NoCorrection>(kernel, fluid::CentralViscosity{nu}, space, neighbours, in,
+                                                           Vec<3>::Zero(),
+                                                           fluid::RatesOutput<3>{drho, weighted, signal});
+    const Vec<3> exact = nu * field.exact;
+    double interior_plain = 0, interior = 0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const Vec<3>& x = p.position[i];
+      const double depth = std::min({x.x(), x.y(), x.z(), n * dp - x.x(), n * dp - x.y(), n * dp - x.z()}) / dp;
+      if (depth < 2 * 2.6 + 0.5) continue;
+      interior_plain = std::max(interior_plain, (plain[i] - exact).norm() / exact.norm());
+      interior = std::max(interior, (weighted[i] - exact).norm() / exact.norm());
+    }
+    std::printf("3D lattice, h = 1.3 dp, %s: interior %.3e (unweighted %.3e)\n", field.name, interior, interior_plain);
+    EXPECT_LT(interior, 1e-10) << field.name;
+    EXPECT_GT(interior_plain, 1e-3) << field.name;  // the anisotropy is there to remove
   }
 }
 

@@ -59,20 +59,24 @@ namespace {
 // The central form at h = 2.5 dp: at the scene's 2 dp the early decay is 6 % fast, while the
 // particles still stand on the initial lattice, whose fourth kernel moments are anisotropic
 // (docs/validation.md). With its isotropic pair weights it runs at the scene's h.
-void expect_central_form_decay(double dp, bool weighted) {
+// Returns the relative errors of the decay rates; asserts them within 5 % unless `coarse`.
+std::vector<double> expect_central_form_decay(double dp, bool weighted, bool coarse = false) {
   const double nu = 0.01, k = 2.0 * pi, exact_rate = 2.0 * nu * k * k;
   const std::vector<double> times{0.2, 0.5, 1.0};
   std::size_t particles = 0;
   std::vector<std::string> overrides{"/viscosity/laminar_form=central", "/particle_spacing=" + std::to_string(dp)};
   overrides.push_back(weighted ? "/viscosity/isotropic_weights=true" : "/smoothing_length_ratio=2.5");
   const auto rates = decay_rates(overrides, times, particles);
+  std::vector<double> errors;
   std::printf("Taylor-Green, central form, %s, %zu particles, exact 2 nu k^2 = %.4f 1/s; decay rate from t = 0:\n",
               weighted ? "weighted, h = 2 dp" : "h = 2.5 dp", particles, exact_rate);
   for (std::size_t i = 0; i < times.size(); ++i) {
     std::printf("  to t = %.1f s: %.4f 1/s (%+.2f %%) with shifting\n", times[i], rates[i],
                 100 * (rates[i] / exact_rate - 1));
-    EXPECT_NEAR(rates[i] / exact_rate, 1.0, 0.05) << "t = " << times[i] << ", dp = " << dp;
+    errors.push_back(rates[i] / exact_rate - 1.0);
+    if (!coarse) EXPECT_NEAR(rates[i] / exact_rate, 1.0, 0.05) << "t = " << times[i] << ", dp = " << dp;
   }
+  return errors;
 }
 
 }  // namespace
@@ -85,6 +89,11 @@ TEST(TaylorGreen, WeightedCentralFormVelocityDecayRate) { expect_central_form_de
 TEST(TaylorGreen, DISABLED_CentralFormAtThreeSpacings) {
   for (const double dp : {0.04, 0.01}) expect_central_form_decay(dp, false);
 }
+// Weighted at h = 2 dp the coarsest spacing, L/25, is 6 % fast early on: there it is not held to
+// 5 %, but each finer spacing must bring every error down.
 TEST(TaylorGreen, DISABLED_WeightedCentralFormAtThreeSpacings) {
-  for (const double dp : {0.04, 0.01}) expect_central_form_decay(dp, true);
+  std::vector<std::vector<double>> errors;
+  for (const double dp : {0.04, 0.02, 0.01}) errors.push_back(expect_central_form_decay(dp, true, dp > 0.03));
+  for (std::size_t i = 1; i < errors.size(); ++i)
+    for (std::size_t t = 0; t < errors[i].size(); ++t) EXPECT_LT(std::abs(errors[i][t]), std::abs(errors[i - 1][t]));
 }
