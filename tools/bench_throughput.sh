@@ -114,7 +114,9 @@ if [ "${1:-}" = "--viscosity" ]; then
               '{"model":"laminar"}' '{"model":"laminar","correction":"bonet_lok"}' \
               '{"model":"laminar_sps"}' '{"model":"laminar_sps","correction":"bonet_lok"}' \
               '{"model":"laminar","laminar_form":"stress"}' '{"model":"laminar","laminar_form":"stress","correction":"bonet_lok"}' \
-              '{"model":"laminar","laminar_form":"central"}' '{"model":"laminar_sps","laminar_form":"central"}'; do
+              '{"model":"laminar","laminar_form":"central"}' '{"model":"laminar_sps","laminar_form":"central"}' \
+              '{"model":"laminar","laminar_form":"central","isotropic_weights":true}' \
+              '{"model":"laminar_sps","laminar_form":"central","isotropic_weights":true}'; do
     best=""
     for repeat in 1 2 3; do  # best of three: short runs on a shared machine are noisy
       line=$(run "$threads" 0.01 --max-steps "$steps" --set "/viscosity=$spec" "$@")

@@ -132,14 +132,16 @@ std::int64_t isotropic_weights(const Kernel& kernel, const Space& space, const N
                     shepard += volume * kernel.value(r);
                     const double moment = -volume * kernel_gradient_factor(kernel, r) * r2 * r2 / (r2 + eta2);
                     const Quartic<Dim> m = quartic_monomials<Dim>(r_ab) / (r2 * r2);
-                    M.noalias() += moment * m * m.transpose();
+                    const Quartic<Dim> weighted = moment * m;
+                    for (int j = 0; j < quartic_terms<Dim>; ++j)  // the lower triangle, which LLT reads
+                      for (int i = j; i < quartic_terms<Dim>; ++i) M(i, j) += weighted[i] * m[j];
                   });
     const double s = std::clamp((shepard - limits.cut_support) / (limits.full_support - limits.cut_support), 0.0, 1.0);
     Quartic<Dim> solved = unit;
     if (s > 0.0) {
-      const Eigen::LDLT<Matrix> ldlt(M);
-      if (ldlt.info() == Eigen::Success && ldlt.isPositive()) {
-        solved = ldlt.solve(target);
+      const Eigen::LLT<Matrix> llt(M);  // M is positive definite wherever the support has enough directions
+      if (llt.info() == Eigen::Success) {
+        solved = llt.solve(target);
         if (!solved.allFinite()) solved = unit;
       }
     }
