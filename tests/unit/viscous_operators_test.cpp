@@ -128,6 +128,25 @@ TEST(LaminarViscosity, ApproximatesTheLaplacianInTheInterior) {
   EXPECT_LT(worst, 0.02);
 }
 
+namespace {
+
+// Quadratic velocity fields and nu (Laplacian(v) + 2 grad div v) / nu, exact for them: a shear
+// along the lattice axes, the same shear turned by 45 degrees (both divergence-free), and one
+// with a divergence.
+struct QuadraticField {
+  const char* name;
+  Vec<2> (*velocity)(const Vec<2>&);
+  Vec<2> exact;
+};
+const QuadraticField quadratic_fields[] = {
+    {"u = y^2", [](const Vec<2>& x) { return Vec<2>(x.y() * x.y(), 0.0); }, Vec<2>(2, 0)},
+    {"u = x^2, v = -2 x y", [](const Vec<2>& x) { return Vec<2>(x.x() * x.x(), -2 * x.x() * x.y()); }, Vec<2>(2, 0)},
+    {"u = y^2, v = x^2 - x y",  // Laplacian (2, 2), grad div = (-1, 0)
+     [](const Vec<2>& x) { return Vec<2>(x.y() * x.y(), x.x() * x.x() - x.x() * x.y()); }, Vec<2>(0, 2)},
+};
+
+}  // namespace
+
 // The central term's kernel sums are fourth moments of r_ab, which a square lattice makes
 // anisotropic when few neighbours are in reach: the error is large at h = 1.3 dp and falls as
 // h/dp grows (figures in docs/validation.md and note 12 of docs/paper-notes.md). Three
@@ -135,18 +154,7 @@ TEST(LaminarViscosity, ApproximatesTheLaplacianInTheInterior) {
 // the same shear turned by 45 degrees (both divergence-free), and one with a divergence.
 TEST(CentralViscosity, ApproximatesTheLaplacianAndTheBulkTermAsTheKernelWidens) {
   const double nu = 1e-3;
-  struct Field {
-    const char* name;
-    Vec<2> (*velocity)(const Vec<2>&);
-    Vec<2> exact;  // / nu
-  };
-  const Field fields[] = {
-      {"u = y^2", [](const Vec<2>& x) { return Vec<2>(x.y() * x.y(), 0.0); }, Vec<2>(2, 0)},
-      {"u = x^2, v = -2 x y", [](const Vec<2>& x) { return Vec<2>(x.x() * x.x(), -2 * x.x() * x.y()); }, Vec<2>(2, 0)},
-      {"u = y^2, v = x^2 - x y",  // Laplacian (2, 2), grad div = (-1, 0)
-       [](const Vec<2>& x) { return Vec<2>(x.y() * x.y(), x.x() * x.x() - x.x() * x.y()); }, Vec<2>(0, 2)},
-  };
-  for (const Field& field : fields) {
+  for (const QuadraticField& field : quadratic_fields) {
     std::vector<double> errors;
     for (const double h_over_dp : {1.3, 2.0, 2.5, 3.0}) {
       const int n = 40;
@@ -178,17 +186,6 @@ TEST(CentralViscosity, ApproximatesTheLaplacianAndTheBulkTermAsTheKernelWidens) 
 // the patch's cut edge and on jittered particles the figures of both are printed.
 TEST(CentralViscosity, IsotropicWeightsMakeTheLatticeExact) {
   const double nu = 1e-3;
-  struct Field {
-    const char* name;
-    Vec<2> (*velocity)(const Vec<2>&);
-    Vec<2> exact;  // / nu
-  };
-  const Field fields[] = {
-      {"u = y^2", [](const Vec<2>& x) { return Vec<2>(x.y() * x.y(), 0.0); }, Vec<2>(2, 0)},
-      {"u = x^2, v = -2 x y", [](const Vec<2>& x) { return Vec<2>(x.x() * x.x(), -2 * x.x() * x.y()); }, Vec<2>(2, 0)},
-      {"u = y^2, v = x^2 - x y", [](const Vec<2>& x) { return Vec<2>(x.y() * x.y(), x.x() * x.x() - x.x() * x.y()); },
-       Vec<2>(0, 2)},
-  };
   for (const double jitter : {0.0, 0.1}) {
     for (const double h_over_dp : {1.3, 2.0}) {
       const int n = 40;
@@ -197,7 +194,7 @@ TEST(CentralViscosity, IsotropicWeightsMakeTheLatticeExact) {
       std::vector<fluid::Quartic<2>> weights(p.size());
       fluid::isotropic_weights<2>(patch.kernel, open_space, patch.neighbours, p.position, p.mass, p.density, {},
                                   weights);
-      for (const Field& field : fields) {
+      for (const QuadraticField& field : quadratic_fields) {
         for (std::size_t i = 0; i < p.size(); ++i) p.velocity[i] = field.velocity(p.position[i]);
         std::vector<double> drho(p.size()), signal(p.size());
         std::vector<Vec<2>> plain(p.size()), weighted(p.size());
@@ -228,7 +225,9 @@ TEST(CentralViscosity, IsotropicWeightsMakeTheLatticeExact) {
         std::printf("jitter %.1f, h = %.1f dp, %s: interior %.3e (unweighted %.3e), near the edge %.3e (%.3e)\n",
                     jitter, h_over_dp, field.name, interior, interior_plain, edge, edge_plain);
         // On disordered particles the error is the disorder's, for either; printed, not held.
-        if (jitter == 0.0) EXPECT_LT(interior, 1e-10) << field.name << ", h = " << h_over_dp << " dp";
+        if (jitter == 0.0) {
+          EXPECT_LT(interior, 1e-10) << field.name << ", h = " << h_over_dp << " dp";
+        }
       }
     }
   }

@@ -39,7 +39,9 @@ double angular_momentum_drift(const std::vector<std::string>& overrides, double 
   const double start = diagnostics::measure_fluid(sim.particles(), no_gravity, 1000.0).angular_momentum_about_centre;
   while (sim.time() < duration) sim.step();
   EXPECT_EQ(sim.removed_particles(), 0);
-  if (!edge_fallbacks) EXPECT_EQ(sim.correction_fallbacks(), 0);  // the disc stays whole: every particle corrected
+  if (!edge_fallbacks) {
+    EXPECT_EQ(sim.correction_fallbacks(), 0);  // the disc stays whole: every particle corrected
+  }
   const double end = diagnostics::measure_fluid(sim.particles(), no_gravity, 1000.0).angular_momentum_about_centre;
   return std::abs(end - start) / std::abs(start);
 }

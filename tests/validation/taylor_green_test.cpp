@@ -74,7 +74,9 @@ std::vector<double> expect_central_form_decay(double dp, bool weighted, bool coa
     std::printf("  to t = %.1f s: %.4f 1/s (%+.2f %%) with shifting\n", times[i], rates[i],
                 100 * (rates[i] / exact_rate - 1));
     errors.push_back(rates[i] / exact_rate - 1.0);
-    if (!coarse) EXPECT_NEAR(rates[i] / exact_rate, 1.0, 0.05) << "t = " << times[i] << ", dp = " << dp;
+    if (!coarse) {
+      EXPECT_NEAR(rates[i] / exact_rate, 1.0, 0.05) << "t = " << times[i] << ", dp = " << dp;
+    }
   }
   return errors;
 }

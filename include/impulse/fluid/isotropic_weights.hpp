@@ -39,8 +39,16 @@ inline constexpr int quartic_terms = Dim == 2 ? 5 : 15;
 template <int Dim>
 using Quartic = Eigen::Matrix<double, quartic_terms<Dim>, 1>;
 
-// The quartic monomials of r, in the order x^4, x^3 y, ... (lexicographic in the exponents of x,
-// then y, descending).
+// fn(k, i, j, l) for the k-th quartic monomial x^i y^j z^l (l = 0 in 2D), in the order x^4,
+// x^3 y, ... (lexicographic in the exponents of x, then y, descending).
+template <int Dim, class Fn>
+constexpr void for_each_quartic(Fn&& fn) {
+  int k = 0;
+  for (int i = 4; i >= 0; --i)
+    for (int j = 4 - i; j >= (Dim == 2 ? 4 - i : 0); --j) fn(k++, i, j, 4 - i - j);
+}
+
+// The quartic monomials of r.
 template <int Dim>
 inline Quartic<Dim> quartic_monomials(const Vec<Dim>& r) {
   Quartic<Dim> m;
@@ -48,50 +56,37 @@ inline Quartic<Dim> quartic_monomials(const Vec<Dim>& r) {
     const double x = r.x(), y = r.y(), x2 = x * x, y2 = y * y;
     m << x2 * x2, x2 * x * y, x2 * y2, x * y2 * y, y2 * y2;
   } else {
-    int k = 0;
-    for (int i = 4; i >= 0; --i)
-      for (int j = 4 - i; j >= 0; --j) {
-        const int l = 4 - i - j;
-        m[k++] = std::pow(r.x(), i) * std::pow(r.y(), j) * std::pow(r.z(), l);
-      }
+    double x[5], y[5], z[5];  // the powers 0..4
+    x[0] = y[0] = z[0] = 1.0;
+    for (int p = 1; p < 5; ++p) x[p] = x[p - 1] * r.x(), y[p] = y[p - 1] * r.y(), z[p] = z[p - 1] * r.z();
+    for_each_quartic<Dim>([&](int k, int i, int j, int l) { m[k] = x[i] * y[j] * z[l]; });
   }
   return m;
 }
 
-// The coefficients of |r|^4 = (x^2 + y^2 (+ z^2))^2: the unit weight, A : rhat^4 = 1.
+// The coefficients of |r|^4 = (x^2 + y^2 (+ z^2))^2: the unit weight, A : rhat^4 = 1. Only even
+// exponents appear, with the multinomial coefficient 2! / ((i/2)! (j/2)! (l/2)!).
 template <int Dim>
 inline Quartic<Dim> unit_weight() {
   Quartic<Dim> a = Quartic<Dim>::Zero();
-  int k = 0;
-  for (int i = 4; i >= 0; --i)
-    for (int j = 4 - i; j >= (Dim == 2 ? 4 - i : 0); --j) {
-      const int l = 4 - i - j;
-      // multinomial (2; i/2, j/2, l/2) for even exponents, 0 otherwise
-      if (i % 2 == 0 && j % 2 == 0 && l % 2 == 0) {
-        const int p = i / 2, q = j / 2, s = l / 2;
-        const int factorial[] = {1, 1, 2};
-        a[k] = 2.0 / (factorial[p] * factorial[q] * factorial[s]);
-      }
-      ++k;
-    }
+  const double factorial[] = {1, 1, 2};
+  for_each_quartic<Dim>([&](int k, int i, int j, int l) {
+    if (i % 2 == 0 && j % 2 == 0 && l % 2 == 0) a[k] = 2.0 / (factorial[i / 2] * factorial[j / 2] * factorial[l / 2]);
+  });
   return a;
 }
 
 // The isotropic fourth moments, one per monomial: (1 / (d + 2)) times the number of ways to
-// pair the monomial's indices (3 for x^4, 1 for x^2 y^2, 0 for an odd exponent).
+// pair the monomial's indices, (i - 1)!! (j - 1)!! (l - 1)!! (3 for x^4, 1 for x^2 y^2, 0 for an
+// odd exponent).
 template <int Dim>
 inline Quartic<Dim> isotropic_moments() {
   Quartic<Dim> t = Quartic<Dim>::Zero();
-  int k = 0;
-  for (int i = 4; i >= 0; --i)
-    for (int j = 4 - i; j >= (Dim == 2 ? 4 - i : 0); --j) {
-      const int l = 4 - i - j;
-      if (i % 2 == 0 && j % 2 == 0 && l % 2 == 0) {
-        const int double_factorial[] = {1, 1, 1, 3, 3};  // (n - 1)!! for n = 0..4
-        t[k] = double_factorial[i] * double_factorial[j] * double_factorial[l] / (Dim + 2.0);
-      }
-      ++k;
-    }
+  const double double_factorial[] = {1, 1, 1, 3, 3};  // (n - 1)!! for n = 0..4
+  for_each_quartic<Dim>([&](int k, int i, int j, int l) {
+    if (i % 2 == 0 && j % 2 == 0 && l % 2 == 0)
+      t[k] = double_factorial[i] * double_factorial[j] * double_factorial[l] / (Dim + 2.0);
+  });
   return t;
 }
 
