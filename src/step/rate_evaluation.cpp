@@ -209,7 +209,10 @@ std::vector<Stage> rate_evaluation(State<Dim>& s, const Methods<Dim>& m, const b
     out.push_back({"eddy viscosity", kernel + ", velocity gradient uncorrected, " + variant_name(m.viscosity),
                    [&s, &m, wall_velocity] { eddy_viscosity(s, m, wall_velocity()); }});
   if (passes.isotropic_weights)
-    out.push_back({"isotropic weights", kernel + ", pair weights of the central form (Shepard sum 0.85-0.97: blended)",
+    out.push_back({"isotropic weights",
+                   kernel + ", pair weights of the central form (blended toward 1 at Shepard sums " +
+                       number(fluid::IsotropicWeightLimits{}.cut_support) + "-" +
+                       number(fluid::IsotropicWeightLimits{}.full_support) + ")",
                    [&s, &m] { isotropic_weights(s, m); }});
   const std::string pair = kernel + ", " + variant_name(m.viscosity) + (passes.isotropic_weights ? " weighted" : "") +
                            ", " + variant_name(m.correction) + ", " + variant_name(m.space) + ", " +
