@@ -47,6 +47,7 @@ add_library(impulse
   src/fluid/vector_rates_stress.cpp
   src/fluid/vector_rates_single.cpp
   src/fluid/vector_instruction_sets.cpp
+  src/neighbours/vector_search.cpp
   src/step/particle_passes.cpp
   src/step/body_motion.cpp
   src/integrators/sequences.cpp
@@ -84,6 +85,9 @@ add_library(impulse
 )
 target_include_directories(impulse PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 # Highway's per-instruction-set compilation includes src/fluid/vector_rates*.cpp again by that path.
+# The vector neighbour search tests distances with the scalar search's arithmetic: no fused
+# multiply-adds, so both build the same lists (neighbours/vector_search.hpp).
+set_source_files_properties(src/neighbours/vector_search.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 target_include_directories(impulse PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(impulse
   PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json

@@ -33,6 +33,7 @@ Simulation<Dim>::Simulation(const Settings<Dim>& settings, setup::InitialState<D
   } else {
     state_.neighbours = NeighbourList<Dim>(lower, upper, support, skin);
   }
+  state_.neighbours.use_vector_search(settings_.vector_pair_passes);
   auto& p = state_.particles;
   fluid::apply_equation_of_state(methods_.eos, p.density, p.pressure, p.sound_speed);
   stages_ = integrators::step_stages(state_, methods_);

@@ -168,6 +168,19 @@ class PackingTable {
   std::array<Permutation, (1u << max_lanes)> permutation_;  // a static object: aligned as its lanes need
 };
 
+// The lanes of v stored as T at out (rounded to float in single precision).
+inline void store_as(D d, V v, double* out) { hn::StoreU(v, d, out); }
+inline void store_as(D, V v, float* out) {
+  const hn::Rebind<float, D> df;
+  hn::StoreU(hn::DemoteTo(df, v), df, out);
+}
+inline void store_as(DI di, hn::Vec<DI> b, std::int64_t* out) { hn::StoreU(b, di, out); }
+inline void store_as(DI, hn::Vec<DI> b, std::int32_t* out) {
+  const hn::Repartition<std::int32_t, DI> words;
+  const hn::Vec<decltype(words)> halves = hn::BitCast(words, b);  // the indices are the even (low) halves
+  hn::StoreU(hn::LowerHalf(D32(), hn::ConcatEven(words, halves, halves)), D32(), out);
+}
+
 #endif  // IMPULSE_VECTOR_LANES
 
 }  // namespace impulse::fluid::vector::HWY_NAMESPACE

@@ -48,19 +48,6 @@ struct KeptPairs {
   }
 };
 
-// The lanes of v stored as T at out (rounded to float in single precision).
-inline void store_as(D d, V v, double* out) { hn::StoreU(v, d, out); }
-inline void store_as(D, V v, float* out) {
-  const hn::Rebind<float, D> df;
-  hn::StoreU(hn::DemoteTo(df, v), df, out);
-}
-inline void store_as(DI di, hn::Vec<DI> b, std::int64_t* out) { hn::StoreU(b, di, out); }
-inline void store_as(DI, hn::Vec<DI> b, std::int32_t* out) {
-  const hn::Repartition<std::int32_t, DI> words;
-  const hn::Vec<decltype(words)> halves = hn::BitCast(words, b);  // the indices are the even (low) halves
-  hn::StoreU(hn::LowerHalf(D32(), hn::ConcatEven(words, halves, halves)), D32(), out);
-}
-
 // The first sweep: b in a's list with |r_ab| < support (and b fluid when a is not).
 template <int Dim, class Space, class T>
 void keep_pairs_inside(D d, const Space& space, const NeighbourList<Dim>& neighbours, std::span<const Record> places,

@@ -1,7 +1,8 @@
 // The cell grid and the Verlet neighbour list against brute force, in 2D and 3D, on random and
 // jittered-lattice particle sets, including points near and beyond the grid's edge, clustered
 // wall-like layers, and periodic axes (minimum images); the lists are checked through the
-// cell-order permutation, and for_each_pair against the pairs within the support.
+// cell-order permutation, and for_each_pair against the pairs within the support. The vector
+// sweeps' lists, on every instruction set the CPU runs, are the scalar sweeps' entry for entry.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -14,6 +15,7 @@
 #include <vector>
 
 #include "impulse/neighbours/pairs.hpp"
+#include "instruction_sets.hpp"
 
 using namespace impulse;
 
@@ -90,6 +92,28 @@ std::pair<double, std::array<bool, Dim>> nearest_image(const Vec<Dim>& a, const 
   return {distance2, crossed};
 }
 
+// The lists of `list`'s grid built by the scalar sweeps, and by the vector sweeps on every
+// instruction set: the same entries in the same order.
+template <int Dim>
+void expect_vector_lists_are_scalar_lists(const NeighbourList<Dim>& list, const std::vector<Vec<Dim>>& sorted) {
+  NeighbourList<Dim> scalar = list;
+  scalar.use_vector_search(false);
+  scalar.build(sorted);
+  for (const std::int64_t target : impulse::testing::runnable_instruction_sets()) {
+    hwy::SetSupportedTargetsForTest(target);
+    NeighbourList<Dim> vector = list;
+    vector.build(sorted);
+    ASSERT_EQ(vector.entries(), scalar.entries()) << hwy::TargetName(target);
+    std::size_t differing = 0;
+    for (std::size_t n = 0; n < sorted.size(); ++n) {
+      const auto a = vector.of(n), b = scalar.of(n);
+      differing += !std::equal(a.begin(), a.end(), b.begin(), b.end());
+    }
+    EXPECT_EQ(differing, 0u) << hwy::TargetName(target) << ": particles whose lists differ";
+  }
+  hwy::SetSupportedTargetsForTest(0);
+}
+
 // Builds the list the way the simulation does (cell order, then build on the sorted copy) and
 // checks it against brute force over the original indices: particle order[n]'s list, mapped
 // back through order, holds every other particle whose nearest image lies within support +
@@ -117,6 +141,7 @@ std::array<std::size_t, Dim> expect_matches_brute_force(const std::vector<Vec<Di
   std::vector<Vec<Dim>> sorted(x.size());
   for (std::size_t n = 0; n < order.size(); ++n) sorted[n] = x[order[n]];
   EXPECT_NO_THROW(list.build(sorted));  // throws unless `sorted` is in cell order
+  expect_vector_lists_are_scalar_lists(list, sorted);
 
   const double reach2 = (support + skin) * (support + skin), support2 = support * support;
   std::size_t pairs = 0, within_support = 0;

@@ -18,7 +18,7 @@
 
 #include "impulse/fluid/eos_tait.hpp"
 #include "impulse/fluid/rates.hpp"
-#include "impulse/fluid/vector_instruction_sets.hpp"
+#include "instruction_sets.hpp"
 
 using namespace impulse;
 
@@ -147,18 +147,9 @@ std::vector<fluid::AnyDensityDiffusion> diffusions(double h) {
           fluid::FourtakasDiffusion{plain, 1000.0, 7.0 / (20.0 * 20.0), 1.0 / 7.0, {0.0, -9.81, 0.0}}};
 }
 
-// Every instruction set with lanes that this CPU runs and the build holds.
-// The instruction sets this CPU has and this build compiled the vector passes for.
-std::vector<std::int64_t> instruction_sets() {
-  std::vector<std::int64_t> out;
-  for (std::int64_t target : {HWY_AVX3, HWY_AVX2, HWY_SSE4})
-    if (hwy::SupportedTargets() & fluid::vector::compiled_instruction_sets() & target) out.push_back(target);
-  return out;
-}
-
 template <int Dim>
 void compare_all(int side) {
-  const auto sets = instruction_sets();
+  const auto sets = impulse::testing::runnable_instruction_sets();
   if (sets.empty()) GTEST_SKIP() << "no SIMD instruction set on this CPU: the scalar passes run";
   double worst = 0.0, worst_single = 0.0;
   int cases = 0, cases_single = 0;

@@ -90,11 +90,17 @@ struct DropBlock : Lattice<kernels::CubicSpline<2>> {
   static constexpr fluid::TaitEquationOfState eos{1000.0, 1000.0, 7.0};
 };
 
+// The rebuild (sort by cell, then the lists) or the lists alone (`sort` false: the particles stay
+// in cell order), on the vector sweeps where the CPU has lanes or on the scalar reference.
+template <bool vector_search, bool sort = true>
 void neighbour_rebuild(benchmark::State& state) {
   Block block(state.range(0));
+  block.neighbours.use_vector_search(vector_search);
   for (auto _ : state) {
-    const auto order = block.neighbours.cell_order(block.particles.position);
-    block.particles.permute(order);
+    if (sort) {
+      const auto order = block.neighbours.cell_order(block.particles.position);
+      block.particles.permute(order);
+    }
     block.neighbours.build(block.particles.position);
     benchmark::DoNotOptimize(block.neighbours.entries());
   }
@@ -221,7 +227,10 @@ void drop_pair_pass_laminar_corrected(benchmark::State& state) {
 void three_sizes(benchmark::internal::Benchmark* b) {
   b->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond)->UseRealTime();
 }
-BENCHMARK(neighbour_rebuild)->Apply(three_sizes);
+BENCHMARK(neighbour_rebuild<true>)->Apply(three_sizes);
+BENCHMARK(neighbour_rebuild<false>)->Name("neighbour_rebuild_scalar")->Apply(three_sizes);
+BENCHMARK(neighbour_rebuild<true, false>)->Name("neighbour_lists")->Apply(three_sizes);
+BENCHMARK(neighbour_rebuild<false, false>)->Name("neighbour_lists_scalar")->Apply(three_sizes);
 BENCHMARK(pair_pass)->Apply(three_sizes);
 #ifndef IMPULSE_SCALAR_ONLY
 BENCHMARK(pair_pass_vector<Precision::double_precision>)->Apply(three_sizes);

@@ -25,3 +25,10 @@
 #define double float
 #include "microbench.cpp"
 #undef double
+
+// The library's vector neighbour search is compiled code: here the lists come from the scalar
+// sweeps of the header, in float.
+namespace impulse::neighbours {
+bool vector_lists(const CandidateRuns<2>&, std::vector<std::size_t>&, std::vector<std::uint32_t>&) { return false; }
+bool vector_lists(const CandidateRuns<3>&, std::vector<std::size_t>&, std::vector<std::uint32_t>&) { return false; }
+}  // namespace impulse::neighbours

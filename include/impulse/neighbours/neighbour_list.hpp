@@ -17,6 +17,7 @@
 
 #include "impulse/boundaries/periodic.hpp"
 #include "impulse/neighbours/cell_grid.hpp"
+#include "impulse/neighbours/vector_search.hpp"
 #include "impulse/parallel.hpp"
 
 namespace impulse {
@@ -76,10 +77,13 @@ class NeighbourList {
     }
 
     // Two sweeps over the same candidates: count, then fill the exact-size list in place (no
-    // per-thread copies, so the list's memory is its entries once). About half the candidates
-    // lie within reach, at random, so a branch on it would be mispredicted about every other
-    // candidate: both sweeps add the test's outcome instead of branching on it.
+    // per-thread copies, so the list's memory is its entries once). On SIMD lanes where the CPU
+    // has them (vector_search.hpp: the same lists); the scalar sweeps below are the reference.
     const double reach2 = (support_radius_ + skin_) * (support_radius_ + skin_);
+    const neighbours::CandidateRuns<Dim> runs{grid_, cell_start_, position, periodic_ ? &space_ : nullptr, reach2};
+    if (vector_search_ && neighbours::vector_lists(runs, offset_, index_)) return;
+    // About half the candidates lie within reach, at random, so a branch on it would be
+    // mispredicted about every other candidate: both sweeps add the test's outcome instead.
     auto for_each_candidate = [&](std::size_t i, auto&& visit) {
       const Vec<Dim> xi = position[i];
       grid_.for_each_run_around(grid_.coordinates(xi), [&](std::uint32_t first, std::uint32_t last) {
@@ -114,6 +118,10 @@ class NeighbourList {
     return {index_.data() + offset_[i], index_.data() + offset_[i + 1]};
   }
 
+  // The scalar sweeps instead of the vector ones (the same lists): the reference, for tests and
+  // for `/limits/pair_passes: "scalar"`.
+  void use_vector_search(bool on) { vector_search_ = on; }
+
   double support_radius() const { return support_radius_; }
   double skin() const { return skin_; }
   std::size_t entries() const { return index_.size(); }
@@ -142,6 +150,7 @@ class NeighbourList {
   std::vector<Vec<Dim>> reference_position_;
   bool periodic_ = false;
   boundaries::PeriodicSpace<Dim> space_{};
+  bool vector_search_ = true;
 };
 
 }  // namespace impulse
