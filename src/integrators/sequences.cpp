@@ -134,7 +134,8 @@ std::vector<Stage> step_stages(State<Dim>& s, const Methods<Dim>& m) {
   std::vector<Stage> step;
   step.push_back({"neighbours",
                   "cell-sorted Verlet list (support + " + number(s.neighbours.skin()) +
-                      " m skin), rebuilt when a particle may have moved half the skin",
+                      " m skin), rebuilt when a particle may have moved half the skin; " +
+                      s.neighbours.search_description(),
                   [&s, &m] { passes::refresh_neighbours(s, m); }});
   step.push_back(
       {"step start", s.bodies.empty() ? "the integrated fields" : "the integrated fields and the bodies", [&s] {

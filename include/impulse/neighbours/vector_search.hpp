@@ -11,6 +11,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "impulse/boundaries/periodic.hpp"
@@ -34,5 +35,9 @@ struct CandidateRuns {
 // nothing, where the CPU runs no vector instruction set (the scalar sweeps run then).
 bool vector_lists(const CandidateRuns<2>& runs, std::vector<std::size_t>& offset, std::vector<std::uint32_t>& index);
 bool vector_lists(const CandidateRuns<3>& runs, std::vector<std::size_t>& offset, std::vector<std::uint32_t>& index);
+
+// The candidates a vector holds on this CPU (0: the scalar sweeps run) and its instruction set.
+int search_lanes();
+std::string search_instruction_set();
 
 }  // namespace impulse::neighbours
