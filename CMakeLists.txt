@@ -46,6 +46,7 @@ add_library(impulse
   src/fluid/vector_rates.cpp
   src/fluid/vector_rates_stress.cpp
   src/fluid/vector_rates_single.cpp
+  src/fluid/vector_gradients.cpp
   src/fluid/vector_instruction_sets.cpp
   src/neighbours/vector_search.cpp
   src/step/particle_passes.cpp

@@ -5,6 +5,7 @@
 
 #include "impulse/fluid/lo_shao_corrected.hpp"
 #include "impulse/fluid/rates.hpp"
+#include "impulse/fluid/vector_gradients.hpp"
 #include "impulse/fluid/vector_rates.hpp"
 #include "impulse/fluid/velocity_gradient.hpp"
 #include "impulse/step/passes.hpp"
@@ -37,10 +38,29 @@ RatePasses rate_passes(const Methods<Dim>& m) {
           .isotropic_weights = m.settings.isotropic_weights};
 }
 
+// The velocity gradient and the Bonet-Lok matrices on SIMD lanes (fluid/vector_gradients.hpp)
+// wherever the pair passes may use them.
+template <int Dim>
+bool vector_gradient_sums(const Methods<Dim>& m) {
+  return m.settings.vector_pair_passes && fluid::vector::lanes() > 0;
+}
+template <int Dim>
+fluid::vector::GradientArguments<Dim> gradient_arguments(const State<Dim>& s, const Methods<Dim>& m,
+                                                         std::span<const Vec<Dim>> velocity) {
+  const auto& p = s.particles;
+  return {m.kernel, m.space, s.neighbours, p.position, velocity, p.mass, p.density, p.kind};
+}
+
 template <int Dim>
 void correction_matrices(State<Dim>& s, const Methods<Dim>& m) {
   auto& p = s.particles;
   s.scratch.correction_matrices.resize(p.size());
+  if (vector_gradient_sums(m)) {
+    s.correction_fallbacks = fluid::vector::bonet_lok_matrices(gradient_arguments<Dim>(s, m, p.velocity),
+                                                               m.settings.correction_min_reciprocal_condition,
+                                                               s.scratch.correction_matrices);
+    return;
+  }
   s.correction_fallbacks = std::visit(
       [&](const auto& kernel, const auto& space) {
         return fluid::bonet_lok_matrices<Dim>(kernel, space, s.neighbours, p.position, p.mass, p.density, p.kind,
@@ -198,15 +218,18 @@ std::vector<Stage> rate_evaluation(State<Dim>& s, const Methods<Dim>& m, const b
                    fluid::apply_equation_of_state(m.eos, p.density, p.pressure, p.sound_speed);
                  }});
   out.insert(out.end(), wall.before_rates.begin(), wall.before_rates.end());
-  if (passes.matrices_first) out.push_back({"Bonet-Lok matrices", kernel, [&s, &m] { correction_matrices(s, m); }});
+  const std::string sums_lanes = lanes_description(vector_gradient_sums(m), fluid::vector::Precision::double_precision);
+  if (passes.matrices_first)
+    out.push_back({"Bonet-Lok matrices", kernel + ", " + sums_lanes, [&s, &m] { correction_matrices(s, m); }});
   if (passes.viscous_stress)
     out.push_back(
         {passes.corrected ? "Bonet-Lok + viscous stress" : "viscous stress",
          kernel + ", velocity gradient " + (passes.corrected ? "with L_a" : "uncorrected") + ", " +
-             variant_name(m.viscosity),
+             variant_name(m.viscosity) + ", " + sums_lanes,
          [&s, &m, wall_velocity, corrected = passes.corrected] { viscous_stress(s, m, wall_velocity(), corrected); }});
   if (passes.eddy_viscosity)
-    out.push_back({"eddy viscosity", kernel + ", velocity gradient uncorrected, " + variant_name(m.viscosity),
+    out.push_back({"eddy viscosity",
+                   kernel + ", velocity gradient uncorrected, " + variant_name(m.viscosity) + ", " + sums_lanes,
                    [&s, &m, wall_velocity] { eddy_viscosity(s, m, wall_velocity()); }});
   if (passes.isotropic_weights)
     out.push_back({"isotropic weights",
@@ -264,6 +287,14 @@ std::int64_t velocity_gradient(State<Dim>& s, const Methods<Dim>& m, std::span<c
   auto& gradient = s.scratch.velocity_gradient;
   gradient.resize(p.size());
   if (corrected) s.scratch.correction_matrices.resize(p.size());
+  if (vector_gradient_sums(m)) {
+    const auto args = gradient_arguments(s, m, velocity);
+    if (corrected)
+      return fluid::vector::corrected_velocity_gradient(args, m.settings.correction_min_reciprocal_condition,
+                                                        s.scratch.correction_matrices, gradient);
+    fluid::vector::velocity_gradient(args, gradient);
+    return 0;
+  }
   return std::visit(
       [&](const auto& kernel, const auto& space) -> std::int64_t {
         if (corrected)

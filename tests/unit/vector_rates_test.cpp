@@ -18,6 +18,8 @@
 
 #include "impulse/fluid/eos_tait.hpp"
 #include "impulse/fluid/rates.hpp"
+#include "impulse/fluid/vector_gradients.hpp"
+#include "impulse/fluid/velocity_gradient.hpp"
 #include "instruction_sets.hpp"
 
 using namespace impulse;
@@ -244,6 +246,79 @@ void compare_all(int side) {
 TEST(VectorRates, AgreeWithTheScalarPasses2D) { compare_all<2>(24); }
 
 TEST(VectorRates, AgreeWithTheScalarPasses3D) { compare_all<3>(12); }
+
+template <int Dim>
+std::vector<double> entries(const std::vector<Mat<Dim>>& matrices) {
+  std::vector<double> out;
+  for (const auto& m : matrices) out.insert(out.end(), m.data(), m.data() + Dim * Dim);
+  return out;
+}
+
+// The velocity gradient (uncorrected, and corrected with L_a in the same sweep) and the Bonet-Lok
+// matrices alone (fluid/vector_gradients.hpp) against the scalar passes, on every kernel, open and
+// periodic space, every instruction set; the same fallbacks.
+template <int Dim>
+void compare_gradient_sums(int side) {
+  const auto sets = impulse::testing::runnable_instruction_sets();
+  if (sets.empty()) GTEST_SKIP() << "no SIMD instruction set on this CPU: the scalar passes run";
+  // High enough that some particles (the most disordered) fall back and most do not.
+  const double min_reciprocal_condition = 0.8;
+  double worst = 0.0;
+  int cases = 0;
+  for (std::int64_t target : sets) {
+    hwy::SetSupportedTargetsForTest(target);
+    for (KernelType kernel_type : {KernelType::quadratic, KernelType::cubic_spline, KernelType::wendland_c2})
+      for (bool periodic : {false, true}) {
+        Block<Dim> block(kernel_type, periodic, side, 5u + static_cast<std::uint32_t>(kernel_type));
+        const auto& p = block.particles;
+        const AnyKernel<Dim> kernel = make_kernel<Dim>(kernel_type, block.h);
+        const std::size_t n = p.size();
+        std::vector<Mat<Dim>> gradient_s(n), gradient_v(n), corrected_s(n), corrected_v(n), correction_s(n),
+            correction_v(n), matrices_s(n), matrices_v(n);
+        std::int64_t fallbacks_s = 0, matrix_fallbacks_s = 0;
+        std::visit(
+            [&](const auto& k, const auto& space) {
+              fluid::velocity_gradient<Dim>(k, space, block.neighbours, p.position, p.velocity, p.mass, p.density,
+                                            p.kind, {}, gradient_s);
+              fallbacks_s = fluid::corrected_velocity_gradient<Dim>(k, space, block.neighbours, p.position, p.velocity,
+                                                                    p.mass, p.density, p.kind, min_reciprocal_condition,
+                                                                    correction_s, corrected_s);
+              matrix_fallbacks_s =
+                  fluid::bonet_lok_matrices<Dim>(k, space, block.neighbours, p.position, p.mass, p.density, p.kind,
+                                                 min_reciprocal_condition, matrices_s);
+            },
+            kernel, block.space);
+        const fluid::vector::GradientArguments<Dim> args{kernel,     block.space, block.neighbours, p.position,
+                                                         p.velocity, p.mass,      p.density,        p.kind};
+        fluid::vector::velocity_gradient(args, gradient_v);
+        const std::int64_t fallbacks_v =
+            fluid::vector::corrected_velocity_gradient(args, min_reciprocal_condition, correction_v, corrected_v);
+        const std::int64_t matrix_fallbacks_v =
+            fluid::vector::bonet_lok_matrices(args, min_reciprocal_condition, matrices_v);
+        const std::string what = std::string(hwy::TargetName(target)) + ", kernel " +
+                                 std::to_string(static_cast<int>(kernel_type)) + (periodic ? ", periodic" : "");
+        EXPECT_EQ(fallbacks_v, fallbacks_s) << what;
+        EXPECT_EQ(matrix_fallbacks_v, matrix_fallbacks_s) << what;
+        EXPECT_GT(fallbacks_s, 0) << what;  // both branches of the inversion run
+        EXPECT_LT(fallbacks_s, static_cast<std::int64_t>(n) / 2) << what;
+        for (const double e : {relative_difference<Dim>(entries<Dim>(gradient_v), entries<Dim>(gradient_s)),
+                               relative_difference<Dim>(entries<Dim>(corrected_v), entries<Dim>(corrected_s)),
+                               relative_difference<Dim>(entries<Dim>(correction_v), entries<Dim>(correction_s)),
+                               relative_difference<Dim>(entries<Dim>(matrices_v), entries<Dim>(matrices_s))}) {
+          EXPECT_LE(e, tolerance) << what;
+          worst = std::max(worst, e);
+        }
+        ++cases;
+      }
+  }
+  hwy::SetSupportedTargetsForTest(0);
+  std::printf("%dD gradient sums: %d cases on %zu instruction set(s), largest relative difference %.2e\n", Dim, cases,
+              sets.size(), worst);
+}
+
+TEST(VectorGradients, AgreeWithTheScalarPasses2D) { compare_gradient_sums<2>(24); }
+
+TEST(VectorGradients, AgreeWithTheScalarPasses3D) { compare_gradient_sums<3>(12); }
 
 // The signal and the rates are not all zero: the comparison above compares something.
 TEST(VectorRates, TheBlockHasPairsInsideAndOutsideTheSupport) {
