@@ -158,23 +158,8 @@ def solitary(x, amplitude, position):
     return amplitude / np.cosh(math.sqrt(3.0 * amplitude / (4.0 * DEPTH**3)) * (x - position)) ** 2
 
 
-def hump_centroid(t, eta):
-    """Index of the highest sample and the centroid in time of the hump above half its height (the samples on
-    either side of it down to half): near a broad crest a millimetre of surface noise moves the highest sample by
-    tens of milliseconds, the centroid averages it over the hump (the same rule as the Scott Russell test)."""
-    k = int(np.nanargmax(eta))
-    first, last = k, k
-    while first > 0 and eta[first - 1] >= 0.5 * eta[k]:
-        first -= 1
-    while last + 1 < len(eta) and eta[last + 1] >= 0.5 * eta[k]:
-        last += 1
-    hump = slice(first, last + 1)
-    return k, float(np.sum(eta[hump] * t[hump]) / np.sum(eta[hump]))
-
-
 def gauge_celerity(run):
-    """Crest arrival time (hump centroid) at each gauge beyond the generation zone -> least-squares celerity and
-    mean amplitude."""
+    """Crest arrival time at each gauge (beyond the generation zone) -> least-squares celerity and mean amplitude."""
     g = table(os.path.join(run, "surface_gauges.csv"))
     positions, arrivals, amplitudes = [], [], []
     for key in g:
@@ -184,8 +169,14 @@ def gauge_celerity(run):
         eta = g[key] - DEPTH
         if x < 0.8 or not np.isfinite(eta).any():
             continue
-        k, arrival = hump_centroid(g["time_s"], eta)
-        arrivals.append(arrival)
+        k = int(np.nanargmax(eta))
+        if 0 < k < len(eta) - 1:  # a parabola through the three samples around the maximum
+            a, b, c = eta[k - 1], eta[k], eta[k + 1]
+            shift = 0.5 * (a - c) / (a - 2 * b + c) if (a - 2 * b + c) != 0 else 0.0
+            dt = g["time_s"][k + 1] - g["time_s"][k]
+            arrivals.append(g["time_s"][k] + shift * dt)
+        else:
+            arrivals.append(g["time_s"][k])
         positions.append(x)
         amplitudes.append(eta[k])
     if len(positions) < 2:
