@@ -89,71 +89,41 @@ TEST(CylinderEntry, CoupledPenetrationFollowsTheExperiment) {
 
 namespace {
 
-// A crest's arrival at a gauge, from the surface's record there: the time of the highest sample,
-// and the centroid in time of the hump above half that height (the samples on either side of the
-// highest down to half of it). Near a broad crest the surface's particle noise of a millimetre
-// moves the highest sample by tens of milliseconds; the centroid averages it over the hump.
-struct CrestArrival {
-  double height = -1.0, peak_time = 0.0, centroid_time = 0.0;
-};
-CrestArrival crest_arrival(const std::vector<double>& time, const std::vector<double>& eta) {
-  CrestArrival c;
-  std::size_t peak = 0;
-  for (std::size_t i = 0; i < eta.size(); ++i)
-    if (eta[i] > c.height) c.height = eta[i], c.peak_time = time[i], peak = i;
-  std::size_t first = peak, last = peak;
-  while (first > 0 && eta[first - 1] >= 0.5 * c.height) --first;
-  while (last + 1 < eta.size() && eta[last + 1] >= 0.5 * c.height) ++last;
-  double area = 0.0, moment = 0.0;
-  for (std::size_t i = first; i <= last; ++i) area += eta[i], moment += eta[i] * time[i];
-  c.centroid_time = moment / area;
-  return c;
-}
-
-// The least-squares celerity c of x = x0 + c t through the gauges' arrival times.
-double celerity_through(const std::vector<double>& x, const std::vector<double>& t) {
-  double mean_t = 0.0, mean_x = 0.0;
-  for (std::size_t k = 0; k < x.size(); ++k) mean_t += t[k] / x.size(), mean_x += x[k] / x.size();
-  double stt = 0.0, stx = 0.0;
-  for (std::size_t k = 0; k < x.size(); ++k)
-    stt += (t[k] - mean_t) * (t[k] - mean_t), stx += (t[k] - mean_t) * (x[k] - mean_x);
-  return stx / stt;
-}
-
 void expect_solitary_celerity(const std::vector<std::string>& overrides) {
   const auto settings = validation::load(IMPULSE_SOURCE_DIR "/scenes/scott_russell_2d.json", overrides);
   const double depth = 0.21;
   const std::vector<double> gauges{0.9, 1.2, 1.5};
   Simulation<2> sim(settings);
-  // Surface at the gauges every 2.5 ms.
-  std::vector<double> time;
-  std::vector<std::vector<double>> eta(gauges.size());
+  // Surface at the gauges every 2.5 ms; the crest's arrival is the time of the highest sample.
+  std::vector<double> crest_time(gauges.size()), crest_height(gauges.size(), -1.0);
   double next = 0.0;
   while (sim.time() < 1.0) {
     sim.step();
     if (sim.time() < next) continue;
     next += 0.0025;
     const auto sampler = sampler_of(sim);
-    time.push_back(sim.time());
-    for (std::size_t k = 0; k < gauges.size(); ++k)
-      eta[k].push_back(sampler.surface_by_fluid_fraction(gauges[k]) - depth);
+    for (std::size_t k = 0; k < gauges.size(); ++k) {
+      const double eta = sampler.surface_by_fluid_fraction(gauges[k]) - depth;
+      if (eta > crest_height[k]) crest_height[k] = eta, crest_time[k] = sim.time();
+    }
   }
-  std::vector<double> peak_time, centroid_time;
-  double amplitude = 0.0;
+  // Least-squares celerity x = x0 + c t over the gauges.
+  double mean_t = 0.0, mean_x = 0.0, amplitude = 0.0;
   for (std::size_t k = 0; k < gauges.size(); ++k) {
-    const CrestArrival c = crest_arrival(time, eta[k]);
-    peak_time.push_back(c.peak_time);
-    centroid_time.push_back(c.centroid_time);
-    amplitude += c.height / gauges.size();
-    std::printf("gauge x = %.2f m: crest %.4f m above still water at t = %.4f s; hump centroid at t = %.4f s\n",
-                gauges[k], c.height, c.peak_time, c.centroid_time);
+    mean_t += crest_time[k] / gauges.size();
+    mean_x += gauges[k] / gauges.size();
+    amplitude += crest_height[k] / gauges.size();
+    std::printf("gauge x = %.2f m: crest %.4f m above still water at t = %.4f s\n", gauges[k], crest_height[k],
+                crest_time[k]);
   }
-  const double theory = std::sqrt(g * (depth + amplitude));
-  const double by_peak = celerity_through(gauges, peak_time), celerity = celerity_through(gauges, centroid_time);
-  std::printf(
-      "celerity by hump centroids %.4f m/s (%+.1f %%), by highest samples %.4f m/s (%+.1f %%); sqrt(g (D + a)) with "
-      "a = %.4f m: %.4f m/s\n",
-      celerity, 100.0 * (celerity / theory - 1.0), by_peak, 100.0 * (by_peak / theory - 1.0), amplitude, theory);
+  double sxx = 0.0, sxy = 0.0;
+  for (std::size_t k = 0; k < gauges.size(); ++k) {
+    sxx += (crest_time[k] - mean_t) * (crest_time[k] - mean_t);
+    sxy += (crest_time[k] - mean_t) * (gauges[k] - mean_x);
+  }
+  const double celerity = sxy / sxx, theory = std::sqrt(g * (depth + amplitude));
+  std::printf("crest celerity %.4f m/s; sqrt(g (D + a)) with a = %.4f m: %.4f m/s (%+.1f %%)\n", celerity, amplitude,
+              theory, 100.0 * (celerity / theory - 1.0));
   EXPECT_GT(amplitude, 0.1 * depth);  // a wave of finite amplitude formed
   EXPECT_EQ(sim.fluid_inside_bodies(), 0u);
   EXPECT_EQ(sim.fluid_inside_walls(), 0u);
