@@ -50,14 +50,10 @@ std::int64_t gradient_sums(const Kernel& kernel, const Space& space, const Gradi
   {
 #pragma omp for schedule(static)
     for (std::int64_t i = 0; i < n; ++i) {
-      Record place{}, motion{};
-      for (int k = 0; k < Dim; ++k) {
-        place[static_cast<std::size_t>(k)] = args.position[i][k];
-        motion[static_cast<std::size_t>(k)] = args.velocity[i][k];
-      }
-      place[fluid_flag] = args.kind[i] == Kind::fluid ? 1.0 : 0.0;
+      Record motion{};
+      for (int k = 0; k < Dim; ++k) motion[static_cast<std::size_t>(k)] = args.velocity[i][k];
       motion[volume] = args.mass[i] / args.density[i];
-      places[i] = place;
+      places[i] = place_of<Dim>(args.position[i], args.kind[i]);
       motions[i] = motion;
     }
     KeptPairs<Dim, double> kept;

@@ -81,6 +81,15 @@ using Record = RecordOf<double>;
 enum Place : std::size_t { fluid_flag = 3 };
 enum Scalar : std::size_t { density = 0, pressure = 1, mass = 2, sound_speed = 3 };
 
+// A particle's place record.
+template <int Dim>
+Record place_of(const Vec<Dim>& x, Kind kind) {
+  Record place{};
+  for (int k = 0; k < Dim; ++k) place[static_cast<std::size_t>(k)] = x[k];
+  place[fluid_flag] = kind == Kind::fluid ? 1.0 : 0.0;
+  return place;
+}
+
 // Field k of the records b (one per lane), a vector per field: on 128- and 256-bit vectors by
 // loads and a transpose, else by gathers.
 template <class Tag, class Index>

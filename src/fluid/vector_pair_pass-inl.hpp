@@ -126,10 +126,7 @@ struct NeighbourFields {
   }
   // Particle i's records, written by one thread each.
   void fill(std::size_t i, const RatesInput<Dim>& in) const {
-    Record place{};
-    for (int k = 0; k < Dim; ++k) place[static_cast<std::size_t>(k)] = in.position[i][k];
-    place[fluid_flag] = in.kind[i] == Kind::fluid ? 1.0 : 0.0;
-    places[i] = place;
+    places[i] = place_of<Dim>(in.position[i], in.kind[i]);
     scalars[i] = {static_cast<T>(in.density[i]), static_cast<T>(in.pressure[i]), static_cast<T>(in.mass[i]),
                   static_cast<T>(in.sound_speed[i])};
     if (!velocities.empty()) velocities[i] = record_of(in.velocity[i]);

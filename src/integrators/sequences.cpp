@@ -1,6 +1,9 @@
 #include "impulse/integrators/sequences.hpp"
 
+#include <string>
+
 #include "impulse/boundaries/wall_condition.hpp"
+#include "impulse/fluid/vector_rates.hpp"
 #include "impulse/integrators/kick_drift_kick.hpp"
 #include "impulse/integrators/predictor_corrector.hpp"
 #include "impulse/integrators/time_step.hpp"
@@ -135,7 +138,10 @@ std::vector<Stage> step_stages(State<Dim>& s, const Methods<Dim>& m) {
   step.push_back({"neighbours",
                   "cell-sorted Verlet list (support + " + number(s.neighbours.skin()) +
                       " m skin), rebuilt when a particle may have moved half the skin; " +
-                      s.neighbours.search_description(),
+                      (s.neighbours.vector_search() && fluid::vector::lanes() > 0
+                           ? "SIMD " + fluid::vector::instruction_set() + ", " +
+                                 std::to_string(fluid::vector::lanes()) + " candidates a time"
+                           : std::string("scalar")),
                   [&s, &m] { passes::refresh_neighbours(s, m); }});
   step.push_back(
       {"step start", s.bodies.empty() ? "the integrated fields" : "the integrated fields and the bodies", [&s] {

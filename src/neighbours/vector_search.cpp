@@ -144,8 +144,6 @@ bool lists_of(const CandidateRuns<Dim>& runs, std::vector<std::size_t>& offset, 
   return true;
 }
 
-int Lanes() { return static_cast<int>(hn::Lanes(D())); }
-
 bool Lists2(const CandidateRuns<2>& runs, std::vector<std::size_t>& offset, std::vector<std::uint32_t>& index) {
   return lists_of<2>(runs, offset, index);
 }
@@ -155,13 +153,10 @@ bool Lists3(const CandidateRuns<3>& runs, std::vector<std::size_t>& offset, std:
 
 #else
 
-int Lanes() { return 0; }
 bool Lists2(const CandidateRuns<2>&, std::vector<std::size_t>&, std::vector<std::uint32_t>&) { return false; }
 bool Lists3(const CandidateRuns<3>&, std::vector<std::size_t>&, std::vector<std::uint32_t>&) { return false; }
 
 #endif
-
-const char* TargetName() { return hwy::TargetName(HWY_TARGET); }
 
 }  // namespace impulse::neighbours::HWY_NAMESPACE
 HWY_AFTER_NAMESPACE();
@@ -169,13 +164,8 @@ HWY_AFTER_NAMESPACE();
 #if HWY_ONCE
 namespace impulse::neighbours {
 
-HWY_EXPORT(Lanes);
-HWY_EXPORT(TargetName);
 HWY_EXPORT(Lists2);
 HWY_EXPORT(Lists3);
-
-int search_lanes() { return HWY_DYNAMIC_DISPATCH(Lanes)(); }
-std::string search_instruction_set() { return search_lanes() > 0 ? HWY_DYNAMIC_DISPATCH(TargetName)() : "none"; }
 
 bool vector_lists(const CandidateRuns<2>& runs, std::vector<std::size_t>& offset, std::vector<std::uint32_t>& index) {
   return HWY_DYNAMIC_DISPATCH(Lists2)(runs, offset, index);

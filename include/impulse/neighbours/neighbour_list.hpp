@@ -13,7 +13,6 @@
 #include <cstdint>
 #include <span>
 #include <stdexcept>
-#include <string>
 #include <vector>
 
 #include "impulse/boundaries/periodic.hpp"
@@ -122,12 +121,8 @@ class NeighbourList {
   // The scalar sweeps instead of the vector ones (the same lists): the reference, for tests and
   // for `/limits/pair_passes: "scalar"`.
   void use_vector_search(bool on) { vector_search_ = on; }
-  // How the sweeps run, for `impulse check`.
-  std::string search_description() const {
-    if (!vector_search_ || neighbours::search_lanes() == 0) return "scalar";
-    return "SIMD " + neighbours::search_instruction_set() + ", " + std::to_string(neighbours::search_lanes()) +
-           " candidates a time";
-  }
+  // Whether build() tries the vector sweeps first (they run where the CPU has lanes).
+  bool vector_search() const { return vector_search_; }
 
   double support_radius() const { return support_radius_; }
   double skin() const { return skin_; }

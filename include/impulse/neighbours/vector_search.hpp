@@ -1,17 +1,15 @@
 #pragma once
 // The neighbour list's two sweeps (neighbour_list.hpp) on SIMD lanes, one candidate per lane
-// (src/neighbours/vector_search.cpp; Highway picks SSE4 or AVX2 at the first call, as for the
-// pair passes). In cell order the candidates of one run of cells are consecutive particles, so
-// their coordinates, copied once per build into one array per axis, load as whole vectors with
-// no gather. The distance test gives a mask of lanes: the first sweep counts its bits, the second
-// packs the kept candidates' indices to the front (a lane permutation indexed by the mask) and
-// stores them. The candidates are those of the scalar sweeps, visited in the same order and tested
-// with the same arithmetic (the file is compiled without fused multiply-adds), so the lists are
-// the scalar sweeps' entry for entry.
+// (src/neighbours/vector_search.cpp; compiled for the pair passes' instruction sets, so it runs on
+// the set and lanes that fluid::vector::instruction_set() and lanes() name). In cell order the candidates of one run of
+// cells are consecutive particles, so their coordinates, copied once per build into one array per axis, load as whole
+// vectors with no gather. The distance test gives a mask of lanes: the first sweep counts its bits, the second packs
+// the kept candidates' indices to the front (a lane permutation indexed by the mask) and stores them. The candidates
+// are those of the scalar sweeps, visited in the same order and tested with the same arithmetic (the file is compiled
+// without fused multiply-adds), so the lists are the scalar sweeps' entry for entry.
 #include <cstddef>
 #include <cstdint>
 #include <span>
-#include <string>
 #include <vector>
 
 #include "impulse/boundaries/periodic.hpp"
@@ -35,9 +33,5 @@ struct CandidateRuns {
 // nothing, where the CPU runs no vector instruction set (the scalar sweeps run then).
 bool vector_lists(const CandidateRuns<2>& runs, std::vector<std::size_t>& offset, std::vector<std::uint32_t>& index);
 bool vector_lists(const CandidateRuns<3>& runs, std::vector<std::size_t>& offset, std::vector<std::uint32_t>& index);
-
-// The candidates a vector holds on this CPU (0: the scalar sweeps run) and its instruction set.
-int search_lanes();
-std::string search_instruction_set();
 
 }  // namespace impulse::neighbours
