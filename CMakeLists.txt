@@ -47,6 +47,7 @@ add_library(impulse
   src/fluid/vector_rates_stress.cpp
   src/fluid/vector_rates_single.cpp
   src/fluid/vector_gradients.cpp
+  src/fluid/vector_lo_shao_corrected.cpp
   src/fluid/vector_instruction_sets.cpp
   src/neighbours/vector_search.cpp
   src/step/particle_passes.cpp

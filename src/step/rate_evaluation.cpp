@@ -38,8 +38,9 @@ RatePasses rate_passes(const Methods<Dim>& m) {
           .isotropic_weights = m.settings.isotropic_weights};
 }
 
-// The velocity gradient and the Bonet-Lok matrices on SIMD lanes (fluid/vector_gradients.hpp)
-// wherever the pair passes may use them.
+// The velocity gradient, the Bonet-Lok matrices (fluid/vector_gradients.hpp) and the corrected
+// Lo & Shao model's fused pass on SIMD lanes, in double precision, wherever the pair passes may
+// use lanes.
 template <int Dim>
 bool vector_gradient_sums(const Methods<Dim>& m) {
   return m.settings.vector_pair_passes && fluid::vector::lanes() > 0;
@@ -179,6 +180,13 @@ void fused_lo_shao_pass(State<Dim>& s, const Methods<Dim>& m, std::span<const Ve
   s.scratch.correction_matrices.resize(s.particles.size());  // before the spans are taken
   const fluid::RatesOutput<Dim> out = rates_output(s);
   const fluid::RatesInput<Dim> in = rates_input(s, viscous_velocity);
+  ++s.rate_evaluations;
+  if (vector_gradient_sums(m)) {
+    s.correction_fallbacks = fluid::vector::lo_shao_corrected_rates(vector_arguments(s, m, in), m.settings.gravity,
+                                                                    m.settings.correction_min_reciprocal_condition,
+                                                                    s.scratch.correction_matrices, out);
+    return;
+  }
   const auto& lo_shao = std::get<fluid::LaminarViscosity>(m.viscosity);
   std::visit(
       [&](const auto& kernel, const auto& correction, const auto& space, const auto& diffusion) {
@@ -189,7 +197,6 @@ void fused_lo_shao_pass(State<Dim>& s, const Methods<Dim>& m, std::span<const Ve
               m.settings.correction_min_reciprocal_condition, s.scratch.correction_matrices, out, diffusion);
       },
       m.kernel, m.correction, m.space, m.diffusion);
-  ++s.rate_evaluations;
 }
 
 // Serial: a formula object holds its variables, so it is evaluated by one thread.
@@ -218,7 +225,8 @@ std::vector<Stage> rate_evaluation(State<Dim>& s, const Methods<Dim>& m, const b
                    fluid::apply_equation_of_state(m.eos, p.density, p.pressure, p.sound_speed);
                  }});
   out.insert(out.end(), wall.before_rates.begin(), wall.before_rates.end());
-  const std::string sums_lanes = lanes_description(vector_gradient_sums(m), fluid::vector::Precision::double_precision);
+  constexpr auto double_precision = fluid::vector::Precision::double_precision;
+  const std::string sums_lanes = lanes_description(vector_gradient_sums(m), double_precision);
   if (passes.matrices_first)
     out.push_back({"Bonet-Lok matrices", kernel + ", " + sums_lanes, [&s, &m] { correction_matrices(s, m); }});
   if (passes.viscous_stress)
@@ -240,7 +248,8 @@ std::vector<Stage> rate_evaluation(State<Dim>& s, const Methods<Dim>& m, const b
   const std::string pair = kernel + ", " + variant_name(m.viscosity) + (passes.isotropic_weights ? " weighted" : "") +
                            ", " + variant_name(m.correction) + ", " + variant_name(m.space) + ", " +
                            variant_name(m.diffusion) + ", " +
-                           lanes_description(!passes.fused_lo_shao && vector_pair_pass(m), precision(m));
+                           (passes.fused_lo_shao ? lanes_description(vector_gradient_sums(m), double_precision)
+                                                 : lanes_description(vector_pair_pass(m), precision(m)));
   if (passes.fused_lo_shao)
     out.push_back({"density rate + forces (with Bonet-Lok)", pair,
                    [&s, &m, wall_velocity] { fused_lo_shao_pass(s, m, wall_velocity()); }});

@@ -2,7 +2,8 @@
 // jittered particles with random velocities, densities and pressures, fluid beside wall and body
 // particles, a neighbour list whose skin lists pairs outside the support: every kernel, every
 // viscosity model with every correction the vector passes cover, every density diffusion, open
-// and periodic space, 2D and 3D, on every instruction set this CPU runs. The two sum the same terms in another order,
+// and periodic space, 2D and 3D, on every instruction set this CPU runs; the corrected Lo & Shao
+// model's fused pass likewise. The two sum the same terms in another order,
 // so they agree to round-off: relative 1e-12 of the field's largest value. The single-precision
 // passes against the same reference, to the bound of a float sum (tolerance_single).
 #include "impulse/fluid/vector_rates.hpp"
@@ -17,6 +18,7 @@
 #include <vector>
 
 #include "impulse/fluid/eos_tait.hpp"
+#include "impulse/fluid/lo_shao_corrected.hpp"
 #include "impulse/fluid/rates.hpp"
 #include "impulse/fluid/vector_gradients.hpp"
 #include "impulse/fluid/velocity_gradient.hpp"
@@ -319,6 +321,83 @@ void compare_gradient_sums(int side) {
 TEST(VectorGradients, AgreeWithTheScalarPasses2D) { compare_gradient_sums<2>(24); }
 
 TEST(VectorGradients, AgreeWithTheScalarPasses3D) { compare_gradient_sums<3>(12); }
+
+// The corrected Lo & Shao model's fused pass (L_a in the same sweep) against the scalar pass of
+// lo_shao_corrected.hpp: every kernel, both corrections, every density diffusion, open and
+// periodic space, a viscous velocity apart from the velocity (as the extrapolated walls give),
+// every instruction set; the same fallbacks.
+template <int Dim>
+void compare_fused_lo_shao(int side) {
+  const auto sets = impulse::testing::runnable_instruction_sets();
+  if (sets.empty()) GTEST_SKIP() << "no SIMD instruction set on this CPU: the scalar passes run";
+  const double min_reciprocal_condition = 0.8;  // as compare_gradient_sums: both branches run
+  double worst = 0.0;
+  int cases = 0;
+  for (std::int64_t target : sets) {
+    hwy::SetSupportedTargetsForTest(target);
+    for (KernelType kernel_type : {KernelType::quadratic, KernelType::cubic_spline, KernelType::wendland_c2})
+      for (bool periodic : {false, true}) {
+        Block<Dim> block(kernel_type, periodic, side, 3u + static_cast<std::uint32_t>(kernel_type));
+        const auto& p = block.particles;
+        const AnyKernel<Dim> kernel = make_kernel<Dim>(kernel_type, block.h);
+        const std::size_t n = p.size();
+        std::vector<Vec<Dim>> viscous_velocity = p.velocity;
+        for (std::size_t i = 0; i < n; ++i)
+          if (p.kind[i] != Kind::fluid) viscous_velocity[i] = -0.5 * p.velocity[i] + Vec<Dim>::Constant(0.1);
+        for (const bool apart : {false, true}) {
+          const fluid::RatesInput<Dim> in{p.position,    p.velocity, p.density, p.pressure,
+                                          p.sound_speed, p.mass,     p.kind,    apart ? viscous_velocity : p.velocity};
+          const Vec<Dim> gravity = -9.81 * Vec<Dim>::Unit(Dim - 1);
+          const fluid::AnyViscosity viscosity = fluid::LaminarViscosity{1e-3};
+          for (const fluid::AnyCorrection& correction :
+               {fluid::AnyCorrection{fluid::CorrectViscous{}}, fluid::AnyCorrection{fluid::CorrectAll{}}})
+            for (const auto& diffusion : diffusions(block.h)) {
+              std::vector<double> rate_s(n), rate_v(n), signal_s(n), signal_v(n);
+              std::vector<Vec<Dim>> acceleration_s(n), acceleration_v(n);
+              std::vector<Mat<Dim>> correction_s(n), correction_v(n);
+              const std::int64_t fallbacks_s = std::visit(
+                  [&](const auto& k, const auto& corrected, const auto& space, const auto& diff) -> std::int64_t {
+                    using Correction = std::decay_t<decltype(corrected)>;
+                    if constexpr (Correction::viscous)
+                      return fluid::lo_shao_corrected_rates<Dim, Correction>(
+                          k, std::get<fluid::LaminarViscosity>(viscosity), space, block.neighbours, in, gravity,
+                          min_reciprocal_condition, correction_s,
+                          fluid::RatesOutput<Dim>{rate_s, acceleration_s, signal_s}, diff);
+                    return -1;
+                  },
+                  kernel, correction, block.space, diffusion);
+              const fluid::vector::PairPassArguments<Dim> args{kernel,    viscosity,        correction, block.space,
+                                                               diffusion, block.neighbours, in};
+              const std::int64_t fallbacks_v =
+                  fluid::vector::lo_shao_corrected_rates(args, gravity, min_reciprocal_condition, correction_v,
+                                                         fluid::RatesOutput<Dim>{rate_v, acceleration_v, signal_v});
+              const std::string what =
+                  std::string(hwy::TargetName(target)) + ", kernel " + std::to_string(static_cast<int>(kernel_type)) +
+                  (periodic ? ", periodic" : "") + (apart ? ", viscous velocity apart" : "") + ", correction " +
+                  std::to_string(correction.index()) + ", diffusion " + std::to_string(diffusion.index());
+              EXPECT_EQ(fallbacks_v, fallbacks_s) << what;
+              EXPECT_GT(fallbacks_s, 0) << what;
+              EXPECT_LT(fallbacks_s, static_cast<std::int64_t>(n) / 2) << what;
+              for (const double e :
+                   {relative_difference<Dim>(rate_v, rate_s), relative_difference<Dim>(signal_v, signal_s),
+                    relative_difference<Dim>(components<Dim>(acceleration_v), components<Dim>(acceleration_s)),
+                    relative_difference<Dim>(entries<Dim>(correction_v), entries<Dim>(correction_s))}) {
+                EXPECT_LE(e, tolerance) << what;
+                worst = std::max(worst, e);
+              }
+              ++cases;
+            }
+        }
+      }
+  }
+  hwy::SetSupportedTargetsForTest(0);
+  std::printf("%dD fused Lo & Shao: %d cases on %zu instruction set(s), largest relative difference %.2e\n", Dim, cases,
+              sets.size(), worst);
+}
+
+TEST(VectorLoShaoCorrected, AgreesWithTheScalarPass2D) { compare_fused_lo_shao<2>(24); }
+
+TEST(VectorLoShaoCorrected, AgreesWithTheScalarPass3D) { compare_fused_lo_shao<3>(12); }
 
 // The signal and the rates are not all zero: the comparison above compares something.
 TEST(VectorRates, TheBlockHasPairsInsideAndOutsideTheSupport) {

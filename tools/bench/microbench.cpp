@@ -192,13 +192,35 @@ void pair_pass_laminar(benchmark::State& state) {
   });
 }
 
+// The corrected Lo & Shao model's fused pass, scalar or on lanes (where the build has them).
+template <bool on_lanes, class Kernel>
+std::int64_t fused_lo_shao(const Kernel& kernel, const NeighbourList<2>& neighbours, const fluid::RatesInput<2>& in,
+                           const Vec<2>& gravity, std::span<Mat<2>> correction, const fluid::RatesOutput<2>& out) {
+  const fluid::LaminarViscosity lo_shao{1e-6};
+  const double min_reciprocal_condition = 0.05;
+#ifndef IMPULSE_SCALAR_ONLY
+  if constexpr (on_lanes) {
+    const AnyKernel<2> any_kernel = kernel;
+    const fluid::AnyViscosity viscosity = lo_shao;
+    const fluid::AnyCorrection corrected = fluid::CorrectViscous{};
+    const boundaries::AnySpace<2> space = boundaries::OpenSpace<2>{};
+    const fluid::AnyDensityDiffusion diffusion = fluid::NoDensityDiffusion{};
+    return fluid::vector::lo_shao_corrected_rates(
+        fluid::vector::PairPassArguments<2>{any_kernel, viscosity, corrected, space, diffusion, neighbours, in},
+        gravity, min_reciprocal_condition, correction, out);
+  }
+#endif
+  return fluid::lo_shao_corrected_rates<2, fluid::CorrectViscous>(
+      kernel, lo_shao, boundaries::OpenSpace<2>{}, neighbours, in, gravity, min_reciprocal_condition, correction, out);
+}
+
+template <bool on_lanes>
 void pair_pass_laminar_corrected(benchmark::State& state) {
   std::vector<Mat<2>> correction(static_cast<std::size_t>(state.range(0)));
   time_pair_pass(state, [&](const Block& block, const auto& in, const auto& out) {
     correction.resize(in.position.size());
-    benchmark::DoNotOptimize(fluid::lo_shao_corrected_rates<2, fluid::CorrectViscous>(
-        block.kernel, fluid::LaminarViscosity{1e-6}, boundaries::OpenSpace<2>{}, block.neighbours, in, Vec<2>(0, -9.81),
-        0.05, correction, out));
+    benchmark::DoNotOptimize(
+        fused_lo_shao<on_lanes>(block.kernel, block.neighbours, in, Vec<2>(0, -9.81), correction, out));
   });
 }
 
@@ -211,13 +233,13 @@ void drop_pair_pass_laminar(benchmark::State& state) {
   });
 }
 
+template <bool on_lanes>
 void drop_pair_pass_laminar_corrected(benchmark::State& state) {
   std::vector<Mat<2>> correction(static_cast<std::size_t>(state.range(0)));
   time_pair_pass<DropBlock>(state, [&](const DropBlock& block, const auto& in, const auto& out) {
     correction.resize(in.position.size());
-    benchmark::DoNotOptimize(fluid::lo_shao_corrected_rates<2, fluid::CorrectViscous>(
-        block.kernel, fluid::LaminarViscosity{1e-6}, boundaries::OpenSpace<2>{}, block.neighbours, in, Vec<2>(0, 0),
-        0.05, correction, out));
+    benchmark::DoNotOptimize(
+        fused_lo_shao<on_lanes>(block.kernel, block.neighbours, in, Vec<2>(0, 0), correction, out));
   });
 }
 
@@ -259,9 +281,29 @@ IMPULSE_PAIR_PASS_MODEL(Quadratic, LaminarViscosity);
 IMPULSE_PAIR_PASS_MODEL(Quadratic, CentralViscosity);
 #endif
 BENCHMARK(pair_pass_laminar)->Arg(40'000)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(pair_pass_laminar_corrected)->Arg(40'000)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(pair_pass_laminar_corrected<false>)
+    ->Name("pair_pass_laminar_corrected")
+    ->Arg(40'000)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 BENCHMARK(drop_pair_pass_laminar)->Arg(25'600)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(drop_pair_pass_laminar_corrected)->Arg(25'600)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(drop_pair_pass_laminar_corrected<false>)
+    ->Name("drop_pair_pass_laminar_corrected")
+    ->Arg(25'600)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+#ifndef IMPULSE_SCALAR_ONLY
+BENCHMARK(pair_pass_laminar_corrected<true>)
+    ->Name("pair_pass_laminar_corrected_vector")
+    ->Arg(40'000)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK(drop_pair_pass_laminar_corrected<true>)
+    ->Name("drop_pair_pass_laminar_corrected_vector")
+    ->Arg(25'600)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+#endif
 
 int main(int argc, char** argv) {
 #ifndef IMPULSE_SCALAR_ONLY

@@ -30,6 +30,48 @@ inline void for_each_axis_pair(Fn&& fn) {
     for (int k = j + 1; k < Dim; ++k, ++jk) fn(j, k, jk);
 }
 
+// One particle's sums over its pairs, before L_a is known (the names of the comment above).
+template <int Dim>
+struct LoShaoCorrectedSums {
+  static constexpr int cross_count = Dim * (Dim - 1) / 2;
+  using Squares = Eigen::Array<double, Dim, 1>;
+  using Crosses = Eigen::Array<double, cross_count, 1>;
+  double density_rate = 0.0, signal = 0.0;
+  Vec<Dim> acceleration = Vec<Dim>::Zero();  // the uncorrected terms
+  Vec<Dim> pressure_raw = Vec<Dim>::Zero();  // CorrectAll: the pressure term before L_a
+  Squares M_squares = Squares::Zero();       // M_a's diagonal
+  Crosses M_crosses = Crosses::Zero();       // and its entries j < k
+  Mat<Dim> T_squares = Mat<Dim>::Zero();     // column i: sum_b w_ab (v_ab)_i (r_ab squared)
+  Eigen::Matrix<double, Dim, cross_count> T_crosses = Eigen::Matrix<double, Dim, cross_count>::Zero();
+};
+
+// L_a from the sums (I off the fluid, or where M_a falls back), then a's rates with the
+// corrected terms contracted with it; returns whether M_a was inverted (always true off the fluid).
+template <int Dim, class Correction>
+bool finish_lo_shao_corrected(const LoShaoCorrectedSums<Dim>& s, Kind kind, const Vec<Dim>& gravity,
+                              double min_reciprocal_condition, Mat<Dim>& L, double& density_rate,
+                              Vec<Dim>& acceleration, double& signal) {
+  const bool fluid_a = kind == Kind::fluid, wall_a = kind == Kind::wall;
+  bool inverted = true;
+  L.setIdentity();  // body particles: the uncorrected gradient
+  if (fluid_a) {
+    Mat<Dim> M = s.M_squares.matrix().asDiagonal();
+    for_each_axis_pair<Dim>([&](int j, int k, int jk) { M(j, k) = M(k, j) = s.M_crosses[jk]; });
+    inverted = invert_or_fall_back<Dim>(M, min_reciprocal_condition, L);
+  }
+  Vec<Dim> sum = s.acceleration;
+  if (!wall_a) {
+    Eigen::Matrix<double, LoShaoCorrectedSums<Dim>::cross_count, 1> L_crosses;  // (L_a)_jk + (L_a)_kj, j < k
+    for_each_axis_pair<Dim>([&](int j, int k, int jk) { L_crosses[jk] = L(j, k) + L(k, j); });
+    sum += s.T_squares.transpose() * L.diagonal() + s.T_crosses * L_crosses;
+    if constexpr (Correction::pressure) sum += L * s.pressure_raw;
+  }
+  density_rate = s.density_rate;
+  acceleration = fluid_a ? Vec<Dim>(sum + gravity) : wall_a ? Vec<Dim>::Zero() : sum;
+  signal = s.signal;
+  return inverted;
+}
+
 // Writes L_a to `correction` and returns the number of fallbacks (identity used).
 template <int Dim, class Correction, class Space, class Kernel, class Diffusion = NoDensityDiffusion>
 std::int64_t lo_shao_corrected_rates(const Kernel& kernel, const LaminarViscosity& viscosity, const Space& space,
@@ -38,6 +80,7 @@ std::int64_t lo_shao_corrected_rates(const Kernel& kernel, const LaminarViscosit
                                      std::span<Mat<Dim>> correction, const RatesOutput<Dim>& out,
                                      const Diffusion& diffusion = {}) {
   static_assert(Correction::viscous);
+  using Sums = LoShaoCorrectedSums<Dim>;
   const double support2 = kernel.support_radius() * kernel.support_radius();
   const double h = kernel.h;
   const double eta2 = 0.01 * h * h;
@@ -51,17 +94,7 @@ std::int64_t lo_shao_corrected_rates(const Kernel& kernel, const LaminarViscosit
     const Vec<Dim> v_a = in.velocity[a];
     const double rho_a = in.density[a];
     const double p_over_rho2_a = in.pressure[a] / (rho_a * rho_a);
-    double density_rate = 0.0, signal = 0.0;
-    Vec<Dim> acceleration = Vec<Dim>::Zero();
-    Vec<Dim> pressure_raw = Vec<Dim>::Zero();  // CorrectAll: sum before L_a
-    // The sums above: squares (j = k) and cross products (j < k) of r_ab's components.
-    constexpr int cross_count = Dim * (Dim - 1) / 2;
-    using Squares = Eigen::Array<double, Dim, 1>;
-    using Crosses = Eigen::Array<double, cross_count, 1>;
-    Squares M_squares = Squares::Zero();
-    Crosses M_crosses = Crosses::Zero();
-    Mat<Dim> T_squares = Mat<Dim>::Zero();  // column i: sum_b w_ab (v_ab)_i (r_ab squared)
-    Eigen::Matrix<double, Dim, cross_count> T_crosses = Eigen::Matrix<double, Dim, cross_count>::Zero();
+    Sums s;
     for_each_pair(space, neighbours, in.position, support2, static_cast<std::size_t>(a),
                   [&](std::uint32_t b, const Vec<Dim>& r_ab, double r2) {
                     if (!fluid_a && in.kind[b] != Kind::fluid) return;
@@ -69,7 +102,7 @@ std::int64_t lo_shao_corrected_rates(const Kernel& kernel, const LaminarViscosit
                     const Vec<Dim> grad = F * r_ab;
                     const double mass_b = in.mass[b];
                     const Vec<Dim> v_ab = v_a - in.velocity[b];
-                    density_rate += mass_b * v_ab.dot(grad);  // eq. (6), uncorrected
+                    s.density_rate += mass_b * v_ab.dot(grad);  // eq. (6), uncorrected
                     if (wall_a) return;
                     // As in continuity_and_momentum: one division each for 1/rho_b and 1/(r^2 + 0.01 h^2).
                     const double rho_b = in.density[b];
@@ -78,41 +111,28 @@ std::int64_t lo_shao_corrected_rates(const Kernel& kernel, const LaminarViscosit
                     const double inverse_r2_eta2 = 1.0 / (r2 + eta2);
                     if constexpr (Diffusion::enabled)
                       if (fluid_a && in.kind[b] == Kind::fluid)
-                        density_rate += diffusion.rate(r_ab, grad, inverse_r2_eta2, rho_a, rho_b, volume_b);
+                        s.density_rate += diffusion.rate(r_ab, grad, inverse_r2_eta2, rho_a, rho_b, volume_b);
                     const Vec<Dim> pressure_term =
                         -mass_b * (p_over_rho2_a + in.pressure[b] * (inverse_rho_b * inverse_rho_b)) * grad;
                     if constexpr (Correction::pressure)
-                      pressure_raw += pressure_term;
+                      s.pressure_raw += pressure_term;
                     else
-                      acceleration += pressure_term;
-                    const Squares squares = r_ab.array().square();
-                    Crosses crosses;
+                      s.acceleration += pressure_term;
+                    const typename Sums::Squares squares = r_ab.array().square();
+                    typename Sums::Crosses crosses;
                     for_each_axis_pair<Dim>([&](int j, int k, int jk) { crosses[jk] = r_ab[j] * r_ab[k]; });
                     const double volume_F = volume_b * F;
-                    M_squares -= volume_F * squares;
-                    M_crosses -= volume_F * crosses;
+                    s.M_squares -= volume_F * squares;
+                    s.M_crosses -= volume_F * crosses;
                     const double c = mass_b * four_nu * inverse_r2_eta2 / (rho_a + rho_b);
                     const Vec<Dim> w_v_ab = (c * F) * (v_a - in.viscous_velocity[b]);
-                    T_squares.noalias() += squares.matrix() * w_v_ab.transpose();
-                    T_crosses.noalias() += w_v_ab * crosses.matrix().transpose();
-                    signal = std::max(signal, std::abs(h * v_ab.dot(r_ab) * inverse_r2_eta2));
+                    s.T_squares.noalias() += squares.matrix() * w_v_ab.transpose();
+                    s.T_crosses.noalias() += w_v_ab * crosses.matrix().transpose();
+                    s.signal = std::max(s.signal, std::abs(h * v_ab.dot(r_ab) * inverse_r2_eta2));
                   });
-    Mat<Dim> L = Mat<Dim>::Identity();  // body particles: the uncorrected gradient
-    if (fluid_a) {
-      Mat<Dim> M = M_squares.matrix().asDiagonal();
-      for_each_axis_pair<Dim>([&](int j, int k, int jk) { M(j, k) = M(k, j) = M_crosses[jk]; });
-      fallbacks += !invert_or_fall_back<Dim>(M, min_reciprocal_condition, L);
-    }
-    if (!wall_a) {
-      Eigen::Matrix<double, cross_count, 1> L_crosses;  // (L_a)_jk + (L_a)_kj, j < k
-      for_each_axis_pair<Dim>([&](int j, int k, int jk) { L_crosses[jk] = L(j, k) + L(k, j); });
-      acceleration += T_squares.transpose() * L.diagonal() + T_crosses * L_crosses;
-      if constexpr (Correction::pressure) acceleration += L * pressure_raw;
-    }
-    correction[a] = L;
-    out.density_rate[a] = density_rate;
-    out.acceleration[a] = fluid_a ? Vec<Dim>(acceleration + gravity) : wall_a ? Vec<Dim>::Zero() : acceleration;
-    out.viscous_signal[a] = signal;
+    fallbacks +=
+        !finish_lo_shao_corrected<Dim, Correction>(s, in.kind[a], gravity, min_reciprocal_condition, correction[a],
+                                                   out.density_rate[a], out.acceleration[a], out.viscous_signal[a]);
   }
   return fallbacks;
 }

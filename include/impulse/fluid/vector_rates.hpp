@@ -12,6 +12,8 @@
 // four numbers per particle, so that a neighbour is one load (src/fluid/vector_lanes-inl.hpp).
 // Sums over b are kept per lane and added at the end, so the bits depend on the lane count (the
 // instruction set), not on the thread count.
+#include <cstdint>
+#include <span>
 #include <string>
 
 #include "impulse/boundaries/periodic.hpp"
@@ -57,6 +59,16 @@ bool covers(const AnyViscosity& viscosity, const AnyCorrection& correction,
 // continuity_and_momentum of rates.hpp; call only where covers() is true.
 void continuity_and_momentum(const PairPassArguments<2>& args, const Vec<2>& gravity, const RatesOutput<2>& out);
 void continuity_and_momentum(const PairPassArguments<3>& args, const Vec<3>& gravity, const RatesOutput<3>& out);
+// lo_shao_corrected_rates of lo_shao_corrected.hpp (the corrected Lo & Shao model's fused pass, L_a
+// in the same sweep), in double precision whatever args.precision says; writes L_a to
+// `correction` and returns the number of fallbacks. Call only where lanes() > 0, with
+// args.viscosity the Lo & Shao model and args.correction one that corrects the viscous term.
+std::int64_t lo_shao_corrected_rates(const PairPassArguments<2>& args, const Vec<2>& gravity,
+                                     double min_reciprocal_condition, std::span<Mat<2>> correction,
+                                     const RatesOutput<2>& out);
+std::int64_t lo_shao_corrected_rates(const PairPassArguments<3>& args, const Vec<3>& gravity,
+                                     double min_reciprocal_condition, std::span<Mat<3>> correction,
+                                     const RatesOutput<3>& out);
 // continuity of rates.hpp (args.viscosity and args.correction unused); call only where
 // lanes(args.precision) > 0.
 void continuity(const PairPassArguments<2>& args, std::span<double> density_rate);
