@@ -28,6 +28,7 @@ std::int64_t lo_shao_corrected(const Kernel& kernel, const LaminarViscosity& vis
                                const RatesInput<Dim>& in, const Vec<Dim>& gravity, double min_reciprocal_condition,
                                std::span<Mat<Dim>> correction, const RatesOutput<Dim>& out) {
   constexpr int cross_count = LoShaoCorrectedSums<Dim>::cross_count;
+  static constexpr auto axis_pair = axis_pairs<Dim>();
   const D d;
   const DI di;
   const std::size_t lanes = hn::Lanes(d);
@@ -99,7 +100,9 @@ std::int64_t lo_shao_corrected(const Kernel& kernel, const LaminarViscosity& vis
         std::array<V, Dim> squares, viscous_v_ab = v_ab;
         std::array<V, cross_count> crosses;
         for (int k = 0; k < Dim; ++k) squares[k] = r[k] * r[k];
-        for_each_axis_pair<Dim>([&](int j, int k, int jk) { crosses[jk] = r[j] * r[k]; });
+        // A loop over a constant table, not for_each_axis_pair: a lambda compiled for this
+        // instruction set is not inlined into a function compiled without it.
+        for (int jk = 0; jk < cross_count; ++jk) crosses[jk] = r[axis_pair[jk][0]] * r[axis_pair[jk][1]];
         const V volume_F = volume_b * factor;
         for (int k = 0; k < Dim; ++k) M_squares[k] = hn::NegMulAdd(volume_F, squares[k], M_squares[k]);
         for (int jk = 0; jk < cross_count; ++jk) M_crosses[jk] = hn::NegMulAdd(volume_F, crosses[jk], M_crosses[jk]);

@@ -15,6 +15,7 @@
 // apart. The result equals that of a separate Bonet-Lok pass followed by the corrected pair
 // pass, to round-off.
 #include <Eigen/Core>
+#include <array>
 #include <cmath>
 #include <cstdint>
 
@@ -22,12 +23,20 @@
 
 namespace impulse::fluid {
 
-// fn(j, k, jk) for the pairs of axes j < k, numbered jk = 0, 1, ...: the cross products'
-// entries of the sums below.
+// The pairs of axes j < k, numbered jk = 0, 1, ...: the cross products' entries of the sums below.
+template <int Dim>
+constexpr std::array<std::array<int, 2>, Dim*(Dim - 1) / 2> axis_pairs() {
+  std::array<std::array<int, 2>, Dim*(Dim - 1) / 2> out{};
+  for (int j = 0, jk = 0; j < Dim; ++j)
+    for (int k = j + 1; k < Dim; ++k, ++jk) out[static_cast<std::size_t>(jk)] = {j, k};
+  return out;
+}
+
+// fn(j, k, jk) for those pairs.
 template <int Dim, class Fn>
 inline void for_each_axis_pair(Fn&& fn) {
-  for (int j = 0, jk = 0; j < Dim; ++j)
-    for (int k = j + 1; k < Dim; ++k, ++jk) fn(j, k, jk);
+  constexpr auto pairs = axis_pairs<Dim>();
+  for (int jk = 0; jk < static_cast<int>(pairs.size()); ++jk) fn(pairs[jk][0], pairs[jk][1], jk);
 }
 
 // One particle's sums over its pairs, before L_a is known (the names of the comment above).
