@@ -12,6 +12,7 @@
 #include <hwy/targets.h>
 
 #include <cmath>
+#include <initializer_list>
 #include <random>
 #include <string>
 #include <type_traits>
@@ -107,6 +108,22 @@ std::vector<double> components(const std::vector<Vec<Dim>>& v) {
   for (const auto& x : v)
     for (int d = 0; d < Dim; ++d) out.push_back(x[d]);
   return out;
+}
+
+// Each relative difference within `bound`; the largest kept in `worst`.
+void expect_within(std::initializer_list<double> differences, double bound, const std::string& what, double& worst) {
+  for (const double e : differences) {
+    EXPECT_LE(e, bound) << what;
+    worst = std::max(worst, e);
+  }
+}
+
+// The vector and the scalar pass fell back at the same particles' count, some but not half of n
+// (so both branches of the inversion run).
+void expect_fallbacks(std::int64_t vector, std::int64_t scalar, std::size_t n, const std::string& what) {
+  EXPECT_EQ(vector, scalar) << what;
+  EXPECT_GT(scalar, 0) << what;
+  EXPECT_LT(scalar, static_cast<std::int64_t>(n) / 2) << what;
 }
 
 std::vector<fluid::AnyViscosity> models(double h) {
@@ -206,13 +223,11 @@ void compare_all(int side) {
                                        ", viscosity " + std::to_string(viscosity.index()) + ", correction " +
                                        std::to_string(correction.index()) + ", diffusion " +
                                        std::to_string(diffusion.index());
-              for (const double e :
-                   {relative_difference<Dim>(rate_v, rate_s), relative_difference<Dim>(signal_v, signal_s),
-                    relative_difference<Dim>(continuity_v, continuity_s),
-                    relative_difference<Dim>(components<Dim>(acceleration_v), components<Dim>(acceleration_s))}) {
-                EXPECT_LE(e, tolerance) << what;
-                worst = std::max(worst, e);
-              }
+              expect_within(
+                  {relative_difference<Dim>(rate_v, rate_s), relative_difference<Dim>(signal_v, signal_s),
+                   relative_difference<Dim>(continuity_v, continuity_s),
+                   relative_difference<Dim>(components<Dim>(acceleration_v), components<Dim>(acceleration_s))},
+                  tolerance, what, worst);
               ++cases;
 
               const auto single = fluid::vector::Precision::single_precision;
@@ -227,14 +242,13 @@ void compare_all(int side) {
               fluid::vector::continuity_and_momentum(single_args, gravity,
                                                      fluid::RatesOutput<Dim>{rate_v, acceleration_v, signal_v});
               fluid::vector::continuity(single_args, continuity_v);
-              for (const double e :
-                   {relative_difference<Dim>(rate_v, rate_s), relative_difference<Dim>(signal_v, signal_s),
-                    relative_difference<Dim>(continuity_v, continuity_s),
-                    relative_difference<Dim>(components<Dim>(acceleration_v), components<Dim>(acceleration_s))}) {
-                EXPECT_LE(e, tolerance_single) << what << ", single precision";
+              const std::initializer_list<double> single_differences = {
+                  relative_difference<Dim>(rate_v, rate_s), relative_difference<Dim>(signal_v, signal_s),
+                  relative_difference<Dim>(continuity_v, continuity_s),
+                  relative_difference<Dim>(components<Dim>(acceleration_v), components<Dim>(acceleration_s))};
+              expect_within(single_differences, tolerance_single, what + ", single precision", worst_single);
+              for (const double e : single_differences)
                 EXPECT_GT(e, 0.0) << what << ", single precision";  // it did round: the float pass ran
-                worst_single = std::max(worst_single, e);
-              }
               ++cases_single;
             }
       }
@@ -299,17 +313,13 @@ void compare_gradient_sums(int side) {
             fluid::vector::bonet_lok_matrices(args, min_reciprocal_condition, matrices_v);
         const std::string what = std::string(hwy::TargetName(target)) + ", kernel " +
                                  std::to_string(static_cast<int>(kernel_type)) + (periodic ? ", periodic" : "");
-        EXPECT_EQ(fallbacks_v, fallbacks_s) << what;
+        expect_fallbacks(fallbacks_v, fallbacks_s, n, what);
         EXPECT_EQ(matrix_fallbacks_v, matrix_fallbacks_s) << what;
-        EXPECT_GT(fallbacks_s, 0) << what;  // both branches of the inversion run
-        EXPECT_LT(fallbacks_s, static_cast<std::int64_t>(n) / 2) << what;
-        for (const double e : {relative_difference<Dim>(entries<Dim>(gradient_v), entries<Dim>(gradient_s)),
-                               relative_difference<Dim>(entries<Dim>(corrected_v), entries<Dim>(corrected_s)),
-                               relative_difference<Dim>(entries<Dim>(correction_v), entries<Dim>(correction_s)),
-                               relative_difference<Dim>(entries<Dim>(matrices_v), entries<Dim>(matrices_s))}) {
-          EXPECT_LE(e, tolerance) << what;
-          worst = std::max(worst, e);
-        }
+        expect_within({relative_difference<Dim>(entries<Dim>(gradient_v), entries<Dim>(gradient_s)),
+                       relative_difference<Dim>(entries<Dim>(corrected_v), entries<Dim>(corrected_s)),
+                       relative_difference<Dim>(entries<Dim>(correction_v), entries<Dim>(correction_s)),
+                       relative_difference<Dim>(entries<Dim>(matrices_v), entries<Dim>(matrices_s))},
+                      tolerance, what, worst);
         ++cases;
       }
   }
@@ -375,16 +385,11 @@ void compare_fused_lo_shao(int side) {
                   std::string(hwy::TargetName(target)) + ", kernel " + std::to_string(static_cast<int>(kernel_type)) +
                   (periodic ? ", periodic" : "") + (apart ? ", viscous velocity apart" : "") + ", correction " +
                   std::to_string(correction.index()) + ", diffusion " + std::to_string(diffusion.index());
-              EXPECT_EQ(fallbacks_v, fallbacks_s) << what;
-              EXPECT_GT(fallbacks_s, 0) << what;
-              EXPECT_LT(fallbacks_s, static_cast<std::int64_t>(n) / 2) << what;
-              for (const double e :
-                   {relative_difference<Dim>(rate_v, rate_s), relative_difference<Dim>(signal_v, signal_s),
-                    relative_difference<Dim>(components<Dim>(acceleration_v), components<Dim>(acceleration_s)),
-                    relative_difference<Dim>(entries<Dim>(correction_v), entries<Dim>(correction_s))}) {
-                EXPECT_LE(e, tolerance) << what;
-                worst = std::max(worst, e);
-              }
+              expect_fallbacks(fallbacks_v, fallbacks_s, n, what);
+              expect_within({relative_difference<Dim>(rate_v, rate_s), relative_difference<Dim>(signal_v, signal_s),
+                             relative_difference<Dim>(components<Dim>(acceleration_v), components<Dim>(acceleration_s)),
+                             relative_difference<Dim>(entries<Dim>(correction_v), entries<Dim>(correction_s))},
+                            tolerance, what, worst);
               ++cases;
             }
         }
