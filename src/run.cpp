@@ -4,6 +4,7 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <memory>
@@ -148,8 +149,10 @@ void print_report(const RunSummary& s, const PassTimers& timers, std::ostream& o
     out << line;
   }
   out << "time per pass:\n";
+  int width = 24;  // the names' column: as wide as the longest, so the figures line up
+  for (const auto& [name, seconds] : timers.passes()) width = std::max(width, static_cast<int>(name.size()));
   for (const auto& [name, seconds] : timers.passes()) {
-    std::snprintf(line, sizeof line, "  %-24s %9.3f s  %5.1f %%\n", name.c_str(), seconds,
+    std::snprintf(line, sizeof line, "  %-*s %9.3f s  %5.1f %%\n", width, name.c_str(), seconds,
                   s.wall_seconds > 0 ? 100.0 * seconds / s.wall_seconds : 0.0);
     out << line;
   }
