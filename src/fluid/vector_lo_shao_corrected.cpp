@@ -40,7 +40,8 @@ std::int64_t lo_shao_corrected(const Kernel& kernel, const LaminarViscosity& vis
   const double* v = in.velocity.data()->data();
   const double* viscous_v = in.viscous_velocity.data()->data();
   const bool viscous_is_velocity = viscous_v == v;
-  const NeighbourFields<Dim, double> fields = NeighbourFields<Dim, double>::make(in.position.size(), true);
+  const NeighbourFields<Dim, double> fields =
+      NeighbourFields<Dim, double>::make(in.position.size(), viscous_is_velocity);
   std::int64_t fallbacks = 0;
 #pragma omp parallel reduction(+ : fallbacks)
   {

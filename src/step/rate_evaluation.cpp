@@ -38,11 +38,11 @@ RatePasses rate_passes(const Methods<Dim>& m) {
           .isotropic_weights = m.settings.isotropic_weights};
 }
 
-// The velocity gradient, the Bonet-Lok matrices (fluid/vector_gradients.hpp) and the corrected
-// Lo & Shao model's fused pass on SIMD lanes, in double precision, wherever the pair passes may
-// use lanes.
+// Whether the passes that run in double precision only take SIMD lanes: the velocity gradient,
+// the Bonet-Lok matrices (fluid/vector_gradients.hpp) and the corrected Lo & Shao model's fused
+// pass; wherever the pair passes may use lanes.
 template <int Dim>
-bool vector_gradient_sums(const Methods<Dim>& m) {
+bool double_precision_lanes(const Methods<Dim>& m) {
   return m.settings.vector_pair_passes && fluid::vector::lanes() > 0;
 }
 template <int Dim>
@@ -56,7 +56,7 @@ template <int Dim>
 void correction_matrices(State<Dim>& s, const Methods<Dim>& m) {
   auto& p = s.particles;
   s.scratch.correction_matrices.resize(p.size());
-  if (vector_gradient_sums(m)) {
+  if (double_precision_lanes(m)) {
     s.correction_fallbacks = fluid::vector::bonet_lok_matrices(gradient_arguments<Dim>(s, m, p.velocity),
                                                                m.settings.correction_min_reciprocal_condition,
                                                                s.scratch.correction_matrices);
@@ -181,7 +181,7 @@ void fused_lo_shao_pass(State<Dim>& s, const Methods<Dim>& m, std::span<const Ve
   const fluid::RatesOutput<Dim> out = rates_output(s);
   const fluid::RatesInput<Dim> in = rates_input(s, viscous_velocity);
   ++s.rate_evaluations;
-  if (vector_gradient_sums(m)) {
+  if (double_precision_lanes(m)) {
     s.correction_fallbacks = fluid::vector::lo_shao_corrected_rates(vector_arguments(s, m, in), m.settings.gravity,
                                                                     m.settings.correction_min_reciprocal_condition,
                                                                     s.scratch.correction_matrices, out);
@@ -226,7 +226,7 @@ std::vector<Stage> rate_evaluation(State<Dim>& s, const Methods<Dim>& m, const b
                  }});
   out.insert(out.end(), wall.before_rates.begin(), wall.before_rates.end());
   constexpr auto double_precision = fluid::vector::Precision::double_precision;
-  const std::string sums_lanes = lanes_description(vector_gradient_sums(m), double_precision);
+  const std::string sums_lanes = lanes_description(double_precision_lanes(m), double_precision);
   if (passes.matrices_first)
     out.push_back({"Bonet-Lok matrices", kernel + ", " + sums_lanes, [&s, &m] { correction_matrices(s, m); }});
   if (passes.viscous_stress)
@@ -248,7 +248,7 @@ std::vector<Stage> rate_evaluation(State<Dim>& s, const Methods<Dim>& m, const b
   const std::string pair = kernel + ", " + variant_name(m.viscosity) + (passes.isotropic_weights ? " weighted" : "") +
                            ", " + variant_name(m.correction) + ", " + variant_name(m.space) + ", " +
                            variant_name(m.diffusion) + ", " +
-                           (passes.fused_lo_shao ? lanes_description(vector_gradient_sums(m), double_precision)
+                           (passes.fused_lo_shao ? lanes_description(double_precision_lanes(m), double_precision)
                                                  : lanes_description(vector_pair_pass(m), precision(m)));
   if (passes.fused_lo_shao)
     out.push_back({"density rate + forces (with Bonet-Lok)", pair,
@@ -296,7 +296,7 @@ std::int64_t velocity_gradient(State<Dim>& s, const Methods<Dim>& m, std::span<c
   auto& gradient = s.scratch.velocity_gradient;
   gradient.resize(p.size());
   if (corrected) s.scratch.correction_matrices.resize(p.size());
-  if (vector_gradient_sums(m)) {
+  if (double_precision_lanes(m)) {
     const auto args = gradient_arguments(s, m, velocity);
     if (corrected)
       return fluid::vector::corrected_velocity_gradient(args, m.settings.correction_min_reciprocal_condition,
