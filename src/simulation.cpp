@@ -62,7 +62,7 @@ std::size_t Simulation<Dim>::fluid_inside_bodies() const {
   std::size_t inside = 0;
   for (std::size_t b = 0; b < state_.bodies.size(); ++b)
     inside += bodies::fluid_inside<Dim>(state_.bodies[b], settings_.bodies[b].shape, p.position, p.kind,
-                                        0.5 * settings_.particle_spacing);
+                                        0.5 * settings_.particle_spacing, methods_.space);
   return inside;
 }
 

@@ -259,53 +259,65 @@ void place_body_particles(std::span<const Body<Dim>> bodies, std::span<const std
 }
 
 template <int Dim>
-void body_particle_accelerations(std::span<const Body<Dim>> bodies, std::span<const std::int64_t> id,
-                                 std::span<const Kind> kind, std::span<const Vec<Dim>> position,
-                                 std::span<Vec<Dim>> acceleration) {
+void body_particle_accelerations(const boundaries::AnySpace<Dim>& space, std::span<const Body<Dim>> bodies,
+                                 std::span<const std::int64_t> id, std::span<const Kind> kind,
+                                 std::span<const Vec<Dim>> position, std::span<Vec<Dim>> acceleration) {
   const auto n = static_cast<std::int64_t>(id.size());
+  std::visit(
+      [&](const auto& sp) {
 #pragma omp parallel for schedule(static)
-  for (std::int64_t i = 0; i < n; ++i) {
-    acceleration[i].setZero();
-    if (kind[i] != Kind::body) continue;
-    const Body<Dim>& body = bodies[body_of(bodies, id[i])];
-    const Vec<Dim> r = position[i] - body.state.centre;
-    const auto& omega = body.state.angular_velocity;
-    if constexpr (Dim == 2)  // omega x (omega x r) = -omega^2 r in the plane
-      acceleration[i] = body.acceleration + spin_cross(body.angular_acceleration, r) - omega * omega * r;
-    else
-      acceleration[i] =
-          body.acceleration + spin_cross(body.angular_acceleration, r) + spin_cross(omega, spin_cross(omega, r));
-  }
+        for (std::int64_t i = 0; i < n; ++i) {
+          acceleration[i].setZero();
+          if (kind[i] != Kind::body) continue;
+          const Body<Dim>& body = bodies[body_of(bodies, id[i])];
+          const Vec<Dim> r = sp.displacement(position[i], body.state.centre);
+          const auto& omega = body.state.angular_velocity;
+          if constexpr (Dim == 2)  // omega x (omega x r) = -omega^2 r in the plane
+            acceleration[i] = body.acceleration + spin_cross(body.angular_acceleration, r) - omega * omega * r;
+          else
+            acceleration[i] =
+                body.acceleration + spin_cross(body.angular_acceleration, r) + spin_cross(omega, spin_cross(omega, r));
+        }
+      },
+      space);
 }
 
 template <int Dim>
 std::size_t fluid_inside(const Body<Dim>& body, const Shape<Dim>& shape, std::span<const Vec<Dim>> position,
-                         std::span<const Kind> kind, double depth) {
+                         std::span<const Kind> kind, double depth, const boundaries::AnySpace<Dim>& space) {
   std::size_t inside = 0;
   const Mat<Dim> to_body_frame = rotation(body.state.orientation).transpose();
-  for (std::size_t i = 0; i < position.size(); ++i) {
-    if (kind[i] != Kind::fluid) continue;
-    const Vec<Dim> local = to_body_frame * (position[i] - body.state.centre) + body.initial.centre;
-    inside += depth <= 0.0 ? contains(shape, local) : depth_inside(shape, local) > depth;
-  }
+  std::visit(
+      [&](const auto& sp) {
+        for (std::size_t i = 0; i < position.size(); ++i) {
+          if (kind[i] != Kind::fluid) continue;
+          const Vec<Dim> local = to_body_frame * sp.displacement(position[i], body.state.centre) + body.initial.centre;
+          inside += depth <= 0.0 ? contains(shape, local) : depth_inside(shape, local) > depth;
+        }
+      },
+      space);
   return inside;
 }
 
 template <int Dim>
-void sum_fluid_loads(std::span<const std::int64_t> id, std::span<const Kind> kind, std::span<const Vec<Dim>> position,
-                     std::span<const double> mass, std::span<const Vec<Dim>> acceleration,
-                     std::span<Body<Dim>> bodies) {
+void sum_fluid_loads(const boundaries::AnySpace<Dim>& space, std::span<const std::int64_t> id,
+                     std::span<const Kind> kind, std::span<const Vec<Dim>> position, std::span<const double> mass,
+                     std::span<const Vec<Dim>> acceleration, std::span<Body<Dim>> bodies) {
   for (auto& body : bodies) {
     body.fluid_force.setZero();
     body.fluid_torque = zero_axial<Dim>();
   }
-  for (std::size_t i = 0; i < id.size(); ++i) {
-    if (kind[i] != Kind::body) continue;
-    Body<Dim>& body = bodies[body_of(std::span<const Body<Dim>>(bodies), id[i])];
-    const Vec<Dim> f = mass[i] * acceleration[i];
-    body.fluid_force += f;
-    body.fluid_torque += cross<Dim>(position[i] - body.state.centre, f);
-  }
+  std::visit(
+      [&](const auto& sp) {
+        for (std::size_t i = 0; i < id.size(); ++i) {
+          if (kind[i] != Kind::body) continue;
+          Body<Dim>& body = bodies[body_of(std::span<const Body<Dim>>(bodies), id[i])];
+          const Vec<Dim> f = mass[i] * acceleration[i];
+          body.fluid_force += f;
+          body.fluid_torque += cross<Dim>(sp.displacement(position[i], body.state.centre), f);
+        }
+      },
+      space);
 }
 
 #define IMPULSE_BODY_FUNCTIONS(Dim)                                                                                    \
@@ -317,12 +329,14 @@ void sum_fluid_loads(std::span<const std::int64_t> id, std::span<const Kind> kin
   template int body_of(std::span<const Body<Dim>>, std::int64_t);                                                      \
   template void place_body_particles(std::span<const Body<Dim>>, std::span<const std::int64_t>, std::span<const Kind>, \
                                      std::span<Vec<Dim>>, std::span<Vec<Dim>>);                                        \
-  template void body_particle_accelerations(std::span<const Body<Dim>>, std::span<const std::int64_t>,                 \
-                                            std::span<const Kind>, std::span<const Vec<Dim>>, std::span<Vec<Dim>>);    \
+  template void body_particle_accelerations(const boundaries::AnySpace<Dim>&, std::span<const Body<Dim>>,              \
+                                            std::span<const std::int64_t>, std::span<const Kind>,                      \
+                                            std::span<const Vec<Dim>>, std::span<Vec<Dim>>);                           \
   template std::size_t fluid_inside(const Body<Dim>&, const Shape<Dim>&, std::span<const Vec<Dim>>,                    \
-                                    std::span<const Kind>, double);                                                    \
-  template void sum_fluid_loads(std::span<const std::int64_t>, std::span<const Kind>, std::span<const Vec<Dim>>,       \
-                                std::span<const double>, std::span<const Vec<Dim>>, std::span<Body<Dim>>);
+                                    std::span<const Kind>, double, const boundaries::AnySpace<Dim>&);                  \
+  template void sum_fluid_loads(const boundaries::AnySpace<Dim>&, std::span<const std::int64_t>,                       \
+                                std::span<const Kind>, std::span<const Vec<Dim>>, std::span<const double>,             \
+                                std::span<const Vec<Dim>>, std::span<Body<Dim>>);
 IMPULSE_BODY_FUNCTIONS(2)
 IMPULSE_BODY_FUNCTIONS(3)
 

@@ -20,7 +20,7 @@ std::unique_ptr<BulletWorld<Dim>> make_bullet_world(const Settings<Dim>& setting
     const double thickness = std::max(0.05, wall.layers * dp);
     std::vector<WallSlab<Dim>> slabs;
     if (wall.tank)
-      slabs = tank_slabs<Dim>(wall.tank->min, wall.tank->max, thickness);
+      slabs = tank_slabs<Dim>(wall.tank->min, wall.tank->max, thickness, settings.periodic);
     else if (wall.block)
       slabs = {{0.5 * (wall.block->min + wall.block->max), 0.0, 0.5 * (wall.block->max - wall.block->min)}};
     else if constexpr (Dim == 2)

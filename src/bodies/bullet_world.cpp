@@ -380,16 +380,17 @@ template class BulletWorld<2>;
 template class BulletWorld<3>;
 
 template <int Dim>
-std::vector<WallSlab<Dim>> tank_slabs(const Vec<Dim>& lo, const Vec<Dim>& hi, double T) {
+std::vector<WallSlab<Dim>> tank_slabs(const Vec<Dim>& lo, const Vec<Dim>& hi, double T,
+                                      const std::array<bool, Dim>& periodic) {
   // The floor reaches under the side walls; each side wall from the floor's bottom to the top.
   Vec<Dim> centre = 0.5 * (lo + hi), half = 0.5 * (hi - lo);
-  half.array() += T;
+  for (int d = 0; d < Dim; ++d) half[d] += periodic[d] ? hi[d] - lo[d] : T;
   centre.y() = lo.y() - 0.5 * T;
   half.y() = 0.5 * T;
   std::vector<WallSlab<Dim>> slabs{{centre, 0.0, half}};
   const double height = hi.y() - lo.y() + T;
   for (int d = 0; d < Dim; ++d) {
-    if (d == 1) continue;
+    if (d == 1 || periodic[d]) continue;
     for (const double side : {-1.0, 1.0}) {
       Vec<Dim> c = 0.5 * (lo + hi), h = 0.5 * (hi - lo);
       c.y() = lo.y() - T + 0.5 * height;
@@ -402,8 +403,8 @@ std::vector<WallSlab<Dim>> tank_slabs(const Vec<Dim>& lo, const Vec<Dim>& hi, do
   return slabs;
 }
 
-template std::vector<WallSlab<2>> tank_slabs(const Vec<2>&, const Vec<2>&, double);
-template std::vector<WallSlab<3>> tank_slabs(const Vec<3>&, const Vec<3>&, double);
+template std::vector<WallSlab<2>> tank_slabs<2>(const Vec<2>&, const Vec<2>&, double, const std::array<bool, 2>&);
+template std::vector<WallSlab<3>> tank_slabs<3>(const Vec<3>&, const Vec<3>&, double, const std::array<bool, 3>&);
 
 std::vector<WallSlab<2>> polyline_slabs(const std::vector<Vec<2>>& polyline, bool solid_on_right, double T) {
   std::vector<WallSlab<2>> slabs;

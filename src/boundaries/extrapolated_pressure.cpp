@@ -12,26 +12,26 @@ namespace impulse::boundaries {
 template <int Dim>
 WallCondition<Dim> extrapolated_pressure_condition(State<Dim>& s, const Methods<Dim>& m) {
   WallCondition<Dim> condition = dynamic_boundary_condition(s, m);
-  condition.before_rates.push_back({"boundary pressure",
-                                    std::string("extrapolated from the fluid (Adami et al. 2012)") +
-                                        (s.bodies.empty() ? "" : ", with the bodies' accelerations"),
-                                    [&s, &m] {
-                                      auto& p = s.particles;
-                                      std::span<const Vec<Dim>> acceleration;
-                                      if (!s.bodies.empty()) {
-                                        s.scratch.boundary_acceleration.resize(p.size());
-                                        bodies::body_particle_accelerations<Dim>(s.bodies, p.id, p.kind, p.position,
-                                                                                 s.scratch.boundary_acceleration);
-                                        acceleration = s.scratch.boundary_acceleration;
-                                      }
-                                      std::visit(
-                                          [&](const auto& kernel, const auto& space) {
-                                            extrapolate_boundary_pressure<Dim>(
-                                                kernel, space, s.neighbours, m.eos, m.settings.gravity, p.position,
-                                                p.kind, acceleration, p.density, p.pressure, p.sound_speed);
-                                          },
-                                          m.kernel, m.space);
-                                    }});
+  condition.before_rates.push_back(
+      {"boundary pressure",
+       std::string("extrapolated from the fluid (Adami et al. 2012)") +
+           (s.bodies.empty() ? "" : ", with the bodies' accelerations"),
+       [&s, &m] {
+         auto& p = s.particles;
+         std::span<const Vec<Dim>> acceleration;
+         if (!s.bodies.empty()) {
+           s.scratch.boundary_acceleration.resize(p.size());
+           bodies::body_particle_accelerations<Dim>(m.space, s.bodies, p.id, p.kind, p.position,
+                                                    s.scratch.boundary_acceleration);
+           acceleration = s.scratch.boundary_acceleration;
+         }
+         std::visit(
+             [&](const auto& kernel, const auto& space) {
+               extrapolate_boundary_pressure<Dim>(kernel, space, s.neighbours, m.eos, m.settings.gravity, p.position,
+                                                  p.kind, acceleration, p.density, p.pressure, p.sound_speed);
+             },
+             m.kernel, m.space);
+       }});
   return condition;
 }
 

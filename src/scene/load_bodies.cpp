@@ -366,6 +366,71 @@ BodyLoadsOutput read_loads(JsonObject& o, const Shape<2>& shape, const Settings<
   return loads;
 }
 
+template <class... Fs>
+struct overloaded : Fs... {
+  using Fs::operator()...;
+};
+
+// Whether a body's motion may turn it about an axis other than axis d (2D: every turn, about z,
+// is off the plane's axes).
+template <int Dim>
+bool turns_off_axis(const bodies::Motion<Dim>& motion, int d) {
+  const auto off = [d](const bodies::Spin<Dim>& spin) {
+    if constexpr (Dim == 2) {
+      return spin != 0.0;
+    } else {
+      Vec<3> across = spin;
+      across[d] = 0.0;
+      return across.norm() > 1e-12 * spin.norm();
+    }
+  };
+  return std::visit(
+      overloaded{
+          [](const bodies::Fixed&) { return false; },
+          [](const bodies::SinusoidalTranslation<Dim>&) { return false; },
+          [](const bodies::VelocityLaw<Dim>& law) { return Dim == 2 && law.angular_velocity; },
+          [&](const bodies::RotationAbout<Dim>& law) { return off(law.angular_velocity); },
+          [&](const bodies::TableMotion<Dim>& table) {
+            for (const auto& r : table.rotation) {
+              if constexpr (Dim == 2) {
+                if (r != 0.0) return true;
+              } else if (off(Vec<3>(r.vec()))) {
+                return true;
+              }
+            }
+            return false;
+          },
+          [&](const bodies::Coupled<Dim>& c) { return c.hinge ? off(c.hinge->axis) : off(c.angular_factor()); },
+      },
+      motion);
+}
+
+// A body in a periodic domain: its particles are wrapped into the period, so along a periodic
+// axis it may be at most one period long (check_extent keeps it inside the domain), and one
+// that spans the period (an infinite prism, as in a slab) may only turn about that axis: turned
+// about another, its ends would cross its own images.
+template <int Dim>
+void check_periodic_extent(JsonObject& o, const Settings<Dim>& s, const bodies::BodySpec<Dim>& body) {
+  std::vector<Vec<Dim>> points;
+  if constexpr (Dim == 2)
+    points = bodies::outline(body.shape, s.particle_spacing);
+  else
+    points = bodies::surface(body.shape, s.particle_spacing).vertices;
+  for (int d = 0; d < Dim; ++d) {
+    if (!s.periodic[d] || points.empty()) continue;
+    double low = points.front()[d], high = low;
+    for (const auto& x : points) low = std::min(low, x[d]), high = std::max(high, x[d]);
+    const double period = s.domain.max[d] - s.domain.min[d];
+    if (high - low > period - s.particle_spacing && turns_off_axis<Dim>(body.motion, d))
+      throw InputError(s.file, o.path(),
+                       std::string("the body spans the period along the periodic axis ") + "xyz"[d] + " (" +
+                           std::to_string(high - low) + " m of " + std::to_string(period) +
+                           " m), so it may only turn about that axis, and its motion turns it about another: " +
+                           (Dim == 3 && d == 2 ? "give it \"constraint\": \"xy_plane\" or \"rotation\": false"
+                                               : "give it no rotation"));
+  }
+}
+
 }  // namespace
 
 template <int Dim>
@@ -374,8 +439,6 @@ void read_bodies(JsonObject& root, Settings<Dim>& s) {
   const json& list = root.at("bodies");
   const std::string path = root.path_of("bodies");
   if (!list.is_array()) throw InputError(s.file, path, "expected an array of bodies, found " + describe(list));
-  if (!list.empty() && std::find(s.periodic.begin(), s.periodic.end(), true) != s.periodic.end())
-    throw InputError(s.file, path, "bodies in a periodic domain are not supported");
   std::set<std::string> names;
   for (std::size_t k = 0; k < list.size(); ++k) {
     JsonObject o(list[k], path + "/" + std::to_string(k), s.file);
@@ -392,6 +455,7 @@ void read_bodies(JsonObject& root, Settings<Dim>& s) {
     body.shape = read_shape(o, s);
     body.layers = o.integer("layers", 3, 1, 10);
     body.motion = o.has("motion") ? read_motion(o, body.shape, s) : bodies::Motion<Dim>{bodies::Fixed{}};
+    check_periodic_extent(o, s, body);
     if constexpr (Dim == 2) {
       if (o.has("pressure_sensors") || o.has("load_reference"))
         s.output.body_loads[body.name] = read_loads(o, body.shape, s);

@@ -2,7 +2,8 @@
 // half-step state explicitly from the load at t^n (no contacts); the final stage gives Bullet
 // the load of the last rate evaluation (t^{n+1/2} with the predictor-corrector, so the body
 // gets exactly the opposite of what the fluid got) plus gravity, and takes one Bullet step of
-// dt from the state at t^n. Then the body particles follow their bodies.
+// dt from the state at t^n. Then the body particles follow their bodies (wrapped into the
+// period in a periodic space, their velocities from the unwrapped positions).
 #include "impulse/step/passes.hpp"
 
 namespace impulse::passes {
@@ -29,6 +30,7 @@ void move_bodies(State<Dim>& s, const Methods<Dim>& m, double dt, BodyStage stag
     }
   auto& p = s.particles;
   bodies::place_body_particles<Dim>(s.bodies, p.id, p.kind, p.position, p.velocity);
+  if (const auto* periodic = m.periodic()) boundaries::wrap_positions<Dim>(*periodic, Kind::body, p.kind, p.position);
 }
 
 template <int Dim>

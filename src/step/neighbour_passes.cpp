@@ -35,7 +35,7 @@ void rebuild_neighbours(State<Dim>& s) {
 template <int Dim>
 void wrap_periodic_positions(State<Dim>& s, const Methods<Dim>& m) {
   if (const auto* periodic = m.periodic())
-    boundaries::wrap_positions<Dim>(*periodic, s.particles.kind, s.particles.position);
+    boundaries::wrap_positions<Dim>(*periodic, Kind::fluid, s.particles.kind, s.particles.position);
 }
 
 template void refresh_neighbours(State<2>&, const Methods<2>&);

@@ -259,9 +259,9 @@ std::vector<Stage> rate_evaluation(State<Dim>& s, const Methods<Dim>& m, const b
     out.push_back(
         {"body force", Dim == 2 ? "formulas of x, y" : "formulas of x, y, z", [&s, &m] { add_body_force(s, m); }});
   if (!s.bodies.empty())
-    out.push_back({"loads on bodies", "pressure and viscous forces of the fluid on each body", [&s] {
+    out.push_back({"loads on bodies", "pressure and viscous forces of the fluid on each body", [&s, &m] {
                      auto& p = s.particles;
-                     bodies::sum_fluid_loads<Dim>(p.id, p.kind, p.position, p.mass, p.acceleration, s.bodies);
+                     bodies::sum_fluid_loads<Dim>(m.space, p.id, p.kind, p.position, p.mass, p.acceleration, s.bodies);
                    }});
   return out;
 }

@@ -210,6 +210,34 @@ TEST(BulletWorld3d, SphereRestsOnTankFloor) {
   EXPECT_NEAR(world.state(body).velocity.norm(), 0.0, 1e-3);
 }
 
+// A slab periodic along z: the tank's Bullet walls have no z sides, so a box spanning the period
+// starts clear of every wall, and held to the x-y plane it falls to the floor and rests there
+// as a 2D body would, neither moving along z nor turning.
+TEST(BulletWorld3d, BoxSpanningAPeriodicSlabRestsOnTheFloor) {
+  const double offset = 0.005, period = 0.5;
+  BulletWorld<3> world(Vec<3>(0.0, -9.81, 0.0), 1e-3, offset);
+  const auto slabs = tank_slabs<3>(Vec<3>::Zero(), Vec<3>(1.0, 1.0, period), 0.1, {false, false, true});
+  ASSERT_EQ(slabs.size(), 3u);  // the floor and the two x sides
+  EXPECT_NEAR(slabs[0].half_size.z(), 1.5 * period, 1e-15);
+  for (const auto& slab : slabs) world.add_static_box(slab.centre, slab.angle, slab.half_size);
+  Shape<3> box;
+  box.type = Shape<3>::Type::box;
+  box.min = Vec<3>(0.4, 0.2, 0.0);
+  box.max = Vec<3>(0.6, 0.3, period);
+  BodyState<3> start;
+  start.centre = Vec<3>(0.5, 0.25, 0.5 * period);
+  auto properties = properties_3d(1.0, Vec<3>::Constant(1e-3));
+  properties.constraint = Constraint::xy_plane;
+  const int body = world.add_body(box, start, properties);
+  EXPECT_EQ(world.deepest_overlap(body), 0.0);
+  for (int n = 0; n < 1000; ++n) world.step(1e-3);
+  const auto end = world.state(body);
+  EXPECT_NEAR(end.centre.y(), 0.05 + 2.0 * offset, 1e-3);
+  EXPECT_NEAR(end.centre.z(), 0.5 * period, 1e-12);
+  EXPECT_NEAR(end.angular_velocity.norm(), 0.0, 1e-12);
+  EXPECT_NEAR(end.velocity.norm(), 0.0, 1e-3);
+}
+
 // The 2D slope test in 3D with meshes: a block given as a mesh (its convex hull in Bullet) on a
 // slope given as a static triangle mesh slides with a = g (sin theta - mu cos theta), its
 // contact surface (the offset, on the hull and on the triangles) on the slope's.

@@ -91,7 +91,7 @@ TEST(Coupling, LoadIsTheSumOfThePairForces) {
                                 p.sound_speed, p.mass,     p.kind,    p.velocity};
   fluid::continuity_and_momentum<2, fluid::NoCorrection>(kernel, viscosity, boundaries::OpenSpace<2>{}, neighbours, in,
                                                          Vec<2>(0.0, -9.81), {density_rate, acceleration, signal});
-  bodies::sum_fluid_loads<2>(p.id, p.kind, p.position, p.mass, acceleration, bodies);
+  bodies::sum_fluid_loads<2>(boundaries::OpenSpace<2>{}, p.id, p.kind, p.position, p.mass, acceleration, bodies);
 
   Vec<2> force = Vec<2>::Zero();
   double torque = 0.0, scale = 0.0;
@@ -233,4 +233,55 @@ TEST(Coupling, HingedBodyPredictorTurnsAboutThePivot) {
   EXPECT_NEAR((s.centre - pivot).norm(), d, 1e-15);
   EXPECT_TRUE(s.centre.isApprox(pivot + bodies::rotation(0.5 * dt) * r, 1e-15));
   EXPECT_TRUE(s.velocity.isApprox(bodies::spin_cross(s.angular_velocity, Vec<2>(s.centre - pivot)), 1e-15));
+}
+
+// A body across the side of a periodic space: its particles wrapped into the period (as the
+// step wraps them) give the same loads, particle accelerations and leak count as the unwrapped
+// particles in open space, because the arms are minimum images.
+TEST(Coupling, BodyAcrossAPeriodicSideActsAsUnwrapped) {
+  const double dp = 0.02;
+  std::vector<bodies::Body<2>> bodies{bodies::make_body(square_body(0.2, Vec<2>(0.5, 0.5), bodies::Fixed{}), dp, 0)};
+  bodies::Body<2>& body = bodies[0];
+  body.state = bodies::BodyState<2>{Vec<2>(0.96, 0.5), 0.4, Vec<2>(0.2, -0.1), 2.0};
+  body.acceleration = Vec<2>(0.3, -0.2);
+  body.angular_acceleration = 1.5;
+  const boundaries::PeriodicSpace<2> space{Vec<2>(0.0, 0.0), Vec<2>(1.0, 1.0), {true, false}};
+  const std::size_t n = body.particle_offsets.size();
+  std::vector<std::int64_t> id(n);
+  for (std::size_t i = 0; i < n; ++i) id[i] = static_cast<std::int64_t>(i);
+  std::vector<Kind> kind(n, Kind::body);
+  std::vector<Vec<2>> unwrapped(n), velocity(n), load(n);
+  bodies::place_body_particles<2>(bodies, id, kind, unwrapped, velocity);
+  std::vector<Vec<2>> wrapped = unwrapped;
+  boundaries::wrap_positions<2>(space, Kind::body, kind, wrapped);
+  std::size_t moved = 0;
+  for (std::size_t i = 0; i < n; ++i) moved += wrapped[i].x() != unwrapped[i].x();
+  ASSERT_GT(moved, n / 10);  // a good part of the body lies past the side
+  ASSERT_LT(moved, n);
+
+  std::mt19937 random(11);
+  std::uniform_real_distribution<double> pick(-1.0, 1.0);
+  std::vector<double> mass(n, 0.4);
+  for (auto& a : load) a = Vec<2>(pick(random), pick(random));
+  auto open_bodies = bodies;
+  bodies::sum_fluid_loads<2>(boundaries::OpenSpace<2>{}, id, kind, unwrapped, mass, load, open_bodies);
+  bodies::sum_fluid_loads<2>(space, id, kind, wrapped, mass, load, bodies);
+  EXPECT_NEAR((bodies[0].fluid_force - open_bodies[0].fluid_force).norm(), 0.0, 1e-12);
+  EXPECT_NEAR(bodies[0].fluid_torque, open_bodies[0].fluid_torque, 1e-12 * std::abs(open_bodies[0].fluid_torque));
+  EXPECT_GT(std::abs(open_bodies[0].fluid_torque), 1e-3);
+
+  std::vector<Vec<2>> open_acceleration(n), periodic_acceleration(n);
+  bodies::body_particle_accelerations<2>(boundaries::OpenSpace<2>{}, bodies, id, kind, unwrapped, open_acceleration);
+  bodies::body_particle_accelerations<2>(space, bodies, id, kind, wrapped, periodic_acceleration);
+  for (std::size_t i = 0; i < n; ++i) EXPECT_NEAR((periodic_acceleration[i] - open_acceleration[i]).norm(), 0.0, 1e-13);
+
+  // Fluid particles inside the body, on both sides of the period's side, wrapped: all inside.
+  std::vector<Vec<2>> fluid;
+  for (const Vec<2> local : {Vec<2>(-0.05, 0.0), Vec<2>(0.05, 0.02), Vec<2>(0.0, -0.05)})
+    fluid.push_back(bodies::point_position(body.state, local));
+  const std::vector<Kind> fluid_kind(fluid.size(), Kind::fluid);
+  boundaries::wrap_positions<2>(space, Kind::fluid, fluid_kind, fluid);
+  EXPECT_EQ(bodies::fluid_inside<2>(body, square_body(0.2, Vec<2>(0.5, 0.5), bodies::Fixed{}).shape, fluid, fluid_kind,
+                                    0.0, space),
+            fluid.size());
 }

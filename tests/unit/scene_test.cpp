@@ -256,6 +256,39 @@ TEST(Scene3d, LatticeFillsTheBoxAndWallsSurroundIt) {
   EXPECT_EQ(scene::wall_points(slab).size(), 3u * 56u * 20u + 2u * 3u * 30u * 20u);
 }
 
+// A body that spans the period of a slab stands for an infinite prism: it may turn about the
+// periodic axis only, so a free coupled box is refused with what to set, and one held to the
+// x-y plane (or without rotation) is taken. A body longer than the period cannot start inside
+// the domain.
+TEST(Scene3d, BodySpanningThePeriodTurnsOnlyAboutIt) {
+  json scene = minimal_scene_3d();
+  scene["periodic"] = {"z"};
+  scene["domain"]["max"][2] = 0.4;
+  scene["fluid"][0]["box"]["max"][2] = 0.4;
+  scene["walls"][0]["tank"]["max"][2] = 0.4;
+  scene["bodies"] = json::parse(R"([{"name": "box", "box": {"min": [0.4, 0.3, 0.0], "max": [0.6, 0.5, 0.4]},
+                                     "motion": {"type": "coupled", "density": 500}}])");
+  EXPECT_EQ(error_of_3d(scene),
+            "test.json: /bodies/0: the body spans the period along the periodic axis z (0.400000 m of 0.400000 m), "
+            "so it may only turn about that axis, and its motion turns it about another: give it \"constraint\": "
+            "\"xy_plane\" or \"rotation\": false");
+  scene["bodies"][0]["motion"]["constraint"] = "xy_plane";
+  EXPECT_EQ(error_of_3d(scene), "(no error)");
+  const auto s = parse_scene<3>(scene, "test.json");
+  const auto& coupled = std::get<bodies::Coupled<3>>(s.bodies[0].motion);
+  EXPECT_EQ(coupled.linear_factor(), Vec<3>(1.0, 1.0, 0.0));
+  EXPECT_EQ(coupled.angular_factor(), Vec<3>(0.0, 0.0, 1.0));
+  scene["bodies"][0]["motion"].erase("constraint");
+  scene["bodies"][0]["motion"]["rotation"] = false;
+  EXPECT_EQ(error_of_3d(scene), "(no error)");
+  // Shorter than the period less dp, it may turn freely.
+  scene["bodies"][0]["motion"].erase("rotation");
+  scene["bodies"][0]["box"]["max"][2] = 0.3;
+  EXPECT_EQ(error_of_3d(scene), "(no error)");
+  scene["bodies"][0]["box"]["max"][2] = 0.45;
+  EXPECT_EQ(error_of_3d(scene), "test.json: /bodies/0: the body lies (partly) outside the domain");
+}
+
 // A sphere of fluid: the lattice points inside it, as many as its volume holds cells (to the
 // surface's share of half-filled cells, about 3 dp / r = 10 % here) and none outside.
 TEST(Scene3d, SphereRegionHoldsItsVolume) {

@@ -15,6 +15,7 @@
 #include "impulse/scene/load_scene.hpp"
 #include "impulse/simulation.hpp"
 #include "reference_csv.hpp"
+#include "slab_scene.hpp"
 #include "validation_scene.hpp"
 
 using namespace impulse;
@@ -62,21 +63,6 @@ FrontHistory run_surge(Simulation<Dim>& sim, double a) {
     record();
   }
   return front;
-}
-
-// The 2D scene extruded along z by `thickness` and periodic along z: a slab of the same flow.
-nlohmann::json extruded(nlohmann::json scene, double thickness) {
-  scene["dimension"] = 3;
-  auto extend = [&](nlohmann::json& box) {
-    box["min"].push_back(0.0);
-    box["max"].push_back(thickness);
-  };
-  extend(scene["domain"]);
-  for (auto& region : scene["fluid"]) extend(region["box"]);
-  for (auto& wall : scene["walls"]) extend(wall["tank"]);
-  scene["gravity"].push_back(0.0);
-  scene["periodic"] = {"z"};
-  return scene;
 }
 
 // The scene's surge front at dp = a/30, with its own integrator or with `time` replaced, and
@@ -146,7 +132,7 @@ TEST(DamBreak, ThreeDimensionalSlabGivesTheTwoDimensionalFront) {
   const auto scene = read_scene_file(file, {"/particle_spacing=" + std::to_string(dp)});
   Simulation<2> plane(parse_scene<2>(scene, file));
   const FrontHistory flat = run_surge(plane, a);
-  Simulation<3> slab(parse_scene<3>(extruded(scene, 12 * dp), file));
+  Simulation<3> slab(parse_scene<3>(validation::extruded(scene, 12 * dp), file));
   const FrontHistory thick = run_surge(slab, a);
   double largest = 0.0, at = 0.0;
   for (double T = 0.0; T <= 3.0 + 1e-12; T += 0.05) {

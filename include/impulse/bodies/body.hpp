@@ -9,6 +9,7 @@
 
 #include "impulse/bodies/motion.hpp"
 #include "impulse/bodies/shape.hpp"
+#include "impulse/boundaries/periodic.hpp"
 #include "impulse/particles.hpp"
 
 namespace impulse::bodies {
@@ -79,24 +80,29 @@ void place_body_particles(std::span<const Body<Dim>> bodies, std::span<const std
 
 // Pass: the acceleration of every particle as a point of its rigid body,
 //   a = a_c + alpha x (x - c) + omega x (omega x (x - c)),
-// from the body's last-step accelerations; zero for walls and fluid.
+// from the body's last-step accelerations; zero for walls and fluid. In a periodic space the
+// particles are wrapped into the period, so x - c is the minimum image (the arm is below half
+// a period: the loader keeps a body within one period).
 template <int Dim>
-void body_particle_accelerations(std::span<const Body<Dim>> bodies, std::span<const std::int64_t> id,
-                                 std::span<const Kind> kind, std::span<const Vec<Dim>> position,
-                                 std::span<Vec<Dim>> acceleration);
+void body_particle_accelerations(const boundaries::AnySpace<Dim>& space, std::span<const Body<Dim>> bodies,
+                                 std::span<const std::int64_t> id, std::span<const Kind> kind,
+                                 std::span<const Vec<Dim>> position, std::span<Vec<Dim>> acceleration);
 
 // Pass: the fluid's force and torque on every body, sum_a m_a a_a over its particles, a_a the
 // acceleration its fluid neighbours give it (the same pair terms the fluid feels, so action
-// equals reaction). Serial in particle order: the same bits for any thread count.
+// equals reaction). Serial in particle order: the same bits for any thread count. The torque's
+// arms are minimum images in a periodic space, as above.
 template <int Dim>
-void sum_fluid_loads(std::span<const std::int64_t> id, std::span<const Kind> kind, std::span<const Vec<Dim>> position,
-                     std::span<const double> mass, std::span<const Vec<Dim>> acceleration, std::span<Body<Dim>> bodies);
+void sum_fluid_loads(const boundaries::AnySpace<Dim>& space, std::span<const std::int64_t> id,
+                     std::span<const Kind> kind, std::span<const Vec<Dim>> position, std::span<const double> mass,
+                     std::span<const Vec<Dim>> acceleration, std::span<Body<Dim>> bodies);
 
 // Fluid particles inside a body's shape (as given at t = 0, moved with the body) deeper than
 // `depth` (m): a check for leaks through the body's boundary particles, 0 in a sound run. The
 // run's check takes dp/2, the body's first row of particles, as for walls.
 template <int Dim>
 std::size_t fluid_inside(const Body<Dim>& body, const Shape<Dim>& shape, std::span<const Vec<Dim>> position,
-                         std::span<const Kind> kind, double depth = 0.0);
+                         std::span<const Kind> kind, double depth = 0.0,
+                         const boundaries::AnySpace<Dim>& space = boundaries::OpenSpace<Dim>{});
 
 }  // namespace impulse::bodies

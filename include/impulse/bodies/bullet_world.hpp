@@ -3,6 +3,7 @@
 // rest of the code sees plain body states. 2D: bodies and walls are prisms 1 m deep along z,
 // moving in the x-y plane only (linear factor (1,1,0), angular factor (0,0,1)). 3D: Bullet's
 // bodies as they are.
+#include <array>
 #include <memory>
 #include <span>
 #include <vector>
@@ -66,7 +67,8 @@ extern template class BulletWorld<2>;
 extern template class BulletWorld<3>;
 
 // The walls of a scene as static Bullet boxes: a tank as its floor and its sides (two in 2D,
-// four in 3D), a polyline as one slab per segment on its solid
+// four in 3D; none across a periodic axis, along which the floor reaches a period further each
+// way, as Bullet does not know the period), a polyline as one slab per segment on its solid
 // side, `thickness` thick.
 template <int Dim>
 struct WallSlab {
@@ -75,7 +77,8 @@ struct WallSlab {
   Vec<Dim> half_size;
 };
 template <int Dim>
-std::vector<WallSlab<Dim>> tank_slabs(const Vec<Dim>& min, const Vec<Dim>& max, double thickness);
+std::vector<WallSlab<Dim>> tank_slabs(const Vec<Dim>& min, const Vec<Dim>& max, double thickness,
+                                      const std::array<bool, Dim>& periodic = {});
 std::vector<WallSlab<2>> polyline_slabs(const std::vector<Vec<2>>& polyline, bool solid_on_right, double thickness);
 
 }  // namespace impulse::bodies

@@ -55,8 +55,9 @@ struct TableMotion {
 };
 
 // Along which directions a coupled body may move. 2D: vertical is y only, horizontal x only.
-// 3D: vertical is y only, horizontal the x-z plane.
-enum class Constraint { none, vertical, horizontal };
+// 3D: vertical is y only, horizontal the x-z plane, xy_plane the x-y plane with turns about z
+// only, as a 2D body moves (a body spanning a slab periodic along z). In 2D xy_plane is none.
+enum class Constraint { none, vertical, horizontal, xy_plane };
 
 // Two-way coupled: Bullet integrates the body under gravity, the fluid's force and contacts.
 // 2D convention: the body is 1 m deep, so its mass (kg) equals the mass per metre of depth.
@@ -91,12 +92,16 @@ struct Coupled {
       free = Vec<Dim>::Unit(1);
     else if (constraint == Constraint::horizontal)
       free[1] = 0.0;
+    else if (constraint == Constraint::xy_plane && Dim == 3)
+      free[Dim - 1] = 0.0;
     return free;
   }
   Spin<Dim> angular_factor() const {
     const bool turns = rotation && !slide_direction;
     if constexpr (Dim == 2)
       return turns ? 1.0 : 0.0;
+    else if (constraint == Constraint::xy_plane)
+      return turns ? Vec<3>(Vec<3>::Unit(2)) : Vec<3>(Vec<3>::Zero());
     else
       return turns ? Vec<3>::Ones() : Vec<3>::Zero();
   }

@@ -40,16 +40,18 @@ struct PeriodicSpace {
   }
 };
 
-// Pass: brings fluid particles that crossed a periodic side back into the domain.
 template <int Dim>
 using AnySpace = std::variant<OpenSpace<Dim>, PeriodicSpace<Dim>>;
 
+// Pass: brings the particles of one kind that crossed a periodic side back into the domain
+// (the fluid after each drift, body particles after they follow their bodies).
 template <int Dim>
-void wrap_positions(const PeriodicSpace<Dim>& space, std::span<const Kind> kind, std::span<Vec<Dim>> position) {
+void wrap_positions(const PeriodicSpace<Dim>& space, Kind which, std::span<const Kind> kind,
+                    std::span<Vec<Dim>> position) {
   const auto n = static_cast<std::int64_t>(position.size());
 #pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < n; ++i)
-    if (kind[i] == Kind::fluid) space.wrap(position[i]);
+    if (kind[i] == which) space.wrap(position[i]);
 }
 
 }  // namespace impulse::boundaries

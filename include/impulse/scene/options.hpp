@@ -148,12 +148,14 @@ inline constexpr Option solid_side{"walls", "solid_side", true,
                                    })};
 
 // "bodies", a coupled motion's.
-inline constexpr Option constraint{"bodies", "constraint", bodies::Constraint::none,
-                                   std::to_array<Choice<bodies::Constraint>>({
-                                       {"none", bodies::Constraint::none, "free in the x-y plane"},
-                                       {"vertical", bodies::Constraint::vertical, "moves along y only"},
-                                       {"horizontal", bodies::Constraint::horizontal, "moves along x only"},
-                                   })};
+inline constexpr Option constraint{
+    "bodies", "constraint", bodies::Constraint::none,
+    std::to_array<Choice<bodies::Constraint>>({
+        {"none", bodies::Constraint::none, "free in the x-y plane"},
+        {"vertical", bodies::Constraint::vertical, "moves along y only"},
+        {"horizontal", bodies::Constraint::horizontal, "moves along x only"},
+        {"xy_plane", bodies::Constraint::xy_plane, "moves in the x-y plane and turns about z only (3D)"},
+    })};
 
 // "output".
 inline constexpr Option compression{"output", "compression", Compression::lz4,
