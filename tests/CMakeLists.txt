@@ -81,6 +81,7 @@ impulse_test(floating_bodies_test validation validation/floating_bodies_test.cpp
 impulse_test(floating_bodies_3d_test validation validation/floating_bodies_3d_test.cpp)
 impulse_test(sliding_wedge_3d_test validation validation/sliding_wedge_3d_test.cpp)
 impulse_test(body_slabs_test validation validation/body_slabs_test.cpp)
+impulse_test(hinged_flap_test validation validation/hinged_flap_test.cpp)
 impulse_test(fluid_sampler_test unit diagnostics/fluid_sampler_test.cpp)
 impulse_test(impulsive_waves_test validation validation/impulsive_waves_test.cpp)
 

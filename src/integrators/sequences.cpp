@@ -42,7 +42,7 @@ Stage bodies_to(const std::string& when, State<Dim>& s, const Methods<Dim>& m, d
                                                         : "coupled ones by one Bullet step with the last load";
   return {"bodies to " + when,
           std::to_string(s.bodies.size() - coupled) + " prescribed, " + std::to_string(coupled) + " coupled" +
-              (coupled ? " (" + how + ")" : ""),
+              (coupled ? " (" + how + ")" : "") + (m.periodic() ? "; their particles wrapped into the period" : ""),
           [&s, &m, fraction, stage] { passes::move_bodies(s, m, fraction * s.dt, stage); }};
 }
 
