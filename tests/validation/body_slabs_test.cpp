@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "free_surface.hpp"
 #include "impulse/scene/load_scene.hpp"
 #include "impulse/simulation.hpp"
 #include "slab_scene.hpp"
@@ -57,46 +58,6 @@ Penetration cylinder_penetration(Simulation<Dim>& sim, double radius, double sti
   for (std::size_t k = 0; k < time.size(); ++k)
     if (time[k] >= impact) p.time.push_back(time[k] - impact), p.depth.push_back(depth[k]);
   return p;
-}
-
-// The free surface: mean over columns of width dp in [x0, x1] (in 3D over columns dp by dp, the
-// slab's whole thickness) of the highest fluid particle + dp/2.
-template <int Dim>
-double water_level(const Simulation<Dim>& sim, double x0, double x1) {
-  const double dp = sim.settings().particle_spacing;
-  const int columns = static_cast<int>(std::round((x1 - x0) / dp));
-  const int rows = Dim == 3 ? slab_spacings : 1;
-  std::vector<double> top(static_cast<std::size_t>(columns * rows), -1e9);
-  const auto& p = sim.particles();
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    if (p.kind[i] != Kind::fluid || p.position[i].x() < x0 || p.position[i].x() >= x1) continue;
-    const int column = std::min(columns - 1, static_cast<int>((p.position[i].x() - x0) / dp));
-    int row = 0;
-    if constexpr (Dim == 3) row = std::clamp(static_cast<int>(p.position[i].z() / dp), 0, rows - 1);
-    auto& t = top[static_cast<std::size_t>(row * columns + column)];
-    t = std::max(t, p.position[i].y() + 0.5 * dp);
-  }
-  double sum = 0.0;
-  for (double t : top) sum += t;
-  return sum / static_cast<double>(top.size());
-}
-
-// The boxes' drafts averaged over 2-3 s, as tests/validation/floating_bodies_test.cpp takes them.
-template <int Dim>
-std::array<double, 2> mean_drafts(Simulation<Dim>& sim, double height) {
-  std::array<double, 2> sum{0.0, 0.0};
-  int samples = 0;
-  double next_sample = 2.0;
-  while (sim.time() < 3.0) {
-    sim.step();
-    if (sim.time() < next_sample) continue;
-    next_sample += 0.01;
-    const double level =
-        (water_level(sim, 0.05, 0.15) + water_level(sim, 0.7, 0.9) + water_level(sim, 1.45, 1.55)) / 3.0;
-    for (std::size_t b = 0; b < 2; ++b) sum[b] += level - (sim.bodies()[b].state.centre.y() - 0.5 * height);
-    ++samples;
-  }
-  return {sum[0] / samples, sum[1] / samples};
 }
 
 // The half-buoyant cylinder (Greenhow & Lin 1983): its penetration over the experiment's 0.12 s
@@ -143,9 +104,9 @@ void expect_box_slab_follows_the_plane(const std::vector<std::string>& stepping)
   overrides.insert(overrides.end(), stepping.begin(), stepping.end());
   const auto scene = read_scene_file(file, overrides);
   Simulation<2> plane(parse_scene<2>(scene, file));
-  const auto flat = mean_drafts(plane, height);
+  const auto flat = validation::floating_box_drafts(plane);
   Simulation<3> slab(parse_scene<3>(validation::extruded(scene, slab_spacings * dp), file));
-  const auto thick = mean_drafts(slab, height);
+  const auto thick = validation::floating_box_drafts(slab);
   for (std::size_t b = 0; b < 2; ++b) {
     std::printf(
         "floating boxes slab, dp = %.3f m, %s box: mean draft over 2-3 s %.5f m (2D) and %.5f m (3D), %+.2f %% "

@@ -7,53 +7,23 @@
 #include <cmath>
 #include <cstdio>
 
+#include "free_surface.hpp"
 #include "impulse/scene/load_scene.hpp"
 #include "impulse/simulation.hpp"
 #include "validation_scene.hpp"
 
 using namespace impulse;
 
-namespace {
-
-// The free surface: mean over columns of width dp in [x0, x1] of the highest fluid particle + dp/2.
-double water_level(const Simulation<2>& sim, double x0, double x1) {
-  const double dp = sim.settings().particle_spacing;
-  const int columns = static_cast<int>(std::round((x1 - x0) / dp));
-  std::vector<double> top(static_cast<std::size_t>(columns), -1e9);
-  const auto& p = sim.particles();
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    if (p.kind[i] != Kind::fluid || p.position[i].x() < x0 || p.position[i].x() >= x1) continue;
-    auto& t = top[static_cast<std::size_t>(std::min(columns - 1, static_cast<int>((p.position[i].x() - x0) / dp)))];
-    t = std::max(t, p.position[i].y() + 0.5 * dp);
-  }
-  double sum = 0.0;
-  for (double t : top) sum += t;
-  return sum / columns;
-}
-
-}  // namespace
+namespace {}  // namespace
 
 TEST(FloatingBodies, BoxesSettleToTheArchimedesDraft) {
   const auto settings = validation::load(IMPULSE_SOURCE_DIR "/scenes/floating_boxes_2d.json");
   Simulation<2> sim(settings);
   const double height = 0.15;
   const std::array<double, 2> density{500.0, 800.0};
-  std::array<double, 2> draft_sum{0.0, 0.0};
-  int samples = 0;
-  double next_sample = 2.0;
-  while (sim.time() < 3.0) {
-    sim.step();
-    if (sim.time() < next_sample) continue;
-    next_sample += 0.01;
-    // The level away from the boxes (and from the side walls), averaged over the last second.
-    const double level =
-        (water_level(sim, 0.05, 0.15) + water_level(sim, 0.7, 0.9) + water_level(sim, 1.45, 1.55)) / 3.0;
-    for (std::size_t b = 0; b < 2; ++b)
-      draft_sum[b] += level - sim.bodies()[b].vertical_extent(sim.bodies()[b].state).first;
-    ++samples;
-  }
+  const std::array<double, 2> drafts = validation::floating_box_drafts(sim);
   for (std::size_t b = 0; b < 2; ++b) {
-    const double draft = draft_sum[b] / samples, expected = density[b] / 1000.0 * height;
+    const double draft = drafts[b], expected = density[b] / 1000.0 * height;
     std::printf(
         "%s box (%.0f kg/m^3), dp = %.4f m: mean draft over 2-3 s %.5f m, Archimedes %.5f m (%+.2f %%), "
         "angle %.2e rad, %zu fluid particles inside\n",

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "free_surface.hpp"
 #include "impulse/bodies/body_state.hpp"
 #include "impulse/scene/load_scene.hpp"
 #include "impulse/simulation.hpp"
@@ -46,32 +47,26 @@ std::vector<Vec<2>> below(const std::vector<Vec<2>>& polygon, double level) {
 }
 
 // A polygon's area and first moment about x = 0 (area times the centroid's x): the shoelace sums.
-double area(const std::vector<Vec<2>>& polygon) {
-  double sum = 0.0;
+struct Moments {
+  double area = 0.0, first_x = 0.0;
+};
+Moments moments(const std::vector<Vec<2>>& polygon) {
+  Moments m;
   for (std::size_t k = 0; k < polygon.size(); ++k) {
     const Vec<2>& a = polygon[k];
     const Vec<2>& b = polygon[(k + 1) % polygon.size()];
-    sum += 0.5 * (a.x() * b.y() - b.x() * a.y());
+    const double cross = a.x() * b.y() - b.x() * a.y();
+    m.area += 0.5 * cross;
+    m.first_x += (a.x() + b.x()) * cross / 6.0;
   }
-  return sum;
-}
-
-double first_moment_x(const std::vector<Vec<2>>& polygon) {
-  double sum = 0.0;
-  for (std::size_t k = 0; k < polygon.size(); ++k) {
-    const Vec<2>& a = polygon[k];
-    const Vec<2>& b = polygon[(k + 1) % polygon.size()];
-    sum += (a.x() + b.x()) * (a.x() * b.y() - b.x() * a.y()) / 6.0;
-  }
-  return sum;
+  return m;
 }
 
 // Counter-clockwise torque about the hinge per unit g: buoyancy less weight.
 double net_torque(double theta, double level) {
-  const auto whole = board(theta);
-  const auto submerged = below(whole, level);
-  return water_density * (first_moment_x(submerged) - pivot.x() * area(submerged)) -
-         body_density * (first_moment_x(whole) - pivot.x() * area(whole));
+  const Moments whole = moments(board(theta)), submerged = moments(below(board(theta), level));
+  return water_density * (submerged.first_x - pivot.x() * submerged.area) -
+         body_density * (whole.first_x - pivot.x() * whole.area);
 }
 
 // The hydrostatic equilibrium angle by bisection: below it buoyancy turns the board up.
@@ -82,22 +77,6 @@ double equilibrium(double level) {
     (net_torque(mid, level) > 0.0 ? low : high) = mid;
   }
   return 0.5 * (low + high);
-}
-
-// The free surface: mean over columns of width dp in [x0, x1] of the highest fluid particle + dp/2.
-double water_level(const Simulation<2>& sim, double x0, double x1) {
-  const double dp = sim.settings().particle_spacing;
-  const int columns = static_cast<int>(std::round((x1 - x0) / dp));
-  std::vector<double> top(static_cast<std::size_t>(columns), -1e9);
-  const auto& p = sim.particles();
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    if (p.kind[i] != Kind::fluid || p.position[i].x() < x0 || p.position[i].x() >= x1) continue;
-    auto& t = top[static_cast<std::size_t>(std::min(columns - 1, static_cast<int>((p.position[i].x() - x0) / dp)))];
-    t = std::max(t, p.position[i].y() + 0.5 * dp);
-  }
-  double sum = 0.0;
-  for (double t : top) sum += t;
-  return sum / columns;
 }
 
 struct Rest {
@@ -124,7 +103,7 @@ Rest released_at(double start) {
     rest.pivot_drift = std::max(rest.pivot_drift, (hinge - pivot).norm());
     if (sim.time() < 6.0) continue;
     rest.angle += start + flap.state.orientation;
-    rest.level += 0.5 * (water_level(sim, 0.05, 0.35) + water_level(sim, 0.85, 1.15));
+    rest.level += 0.5 * (validation::water_level(sim, 0.05, 0.35) + validation::water_level(sim, 0.85, 1.15));
     ++samples;
   }
   rest.angle /= samples;
