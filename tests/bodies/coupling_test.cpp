@@ -277,7 +277,7 @@ TEST(Coupling, BodyAcrossAPeriodicSideActsAsUnwrapped) {
 
   // Fluid particles inside the body, on both sides of the period's side, wrapped: all inside.
   std::vector<Vec<2>> fluid;
-  for (const Vec<2> local : {Vec<2>(-0.05, 0.0), Vec<2>(0.05, 0.02), Vec<2>(0.0, -0.05)})
+  for (const Vec<2>& local : {Vec<2>(-0.05, 0.0), Vec<2>(0.05, 0.02), Vec<2>(0.0, -0.05)})
     fluid.push_back(bodies::point_position(body.state, local));
   const std::vector<Kind> fluid_kind(fluid.size(), Kind::fluid);
   boundaries::wrap_positions<2>(space, Kind::fluid, fluid_kind, fluid);
