@@ -320,12 +320,44 @@ void sum_fluid_loads(const boundaries::AnySpace<Dim>& space, std::span<const std
       space);
 }
 
+template <int Dim>
+bool turns_off_axis(const Motion<Dim>& motion, int d) {
+  const auto off = [d](const Spin<Dim>& spin) {
+    if constexpr (Dim == 2) {
+      return spin != 0.0;
+    } else {
+      Vec<3> across = spin;
+      across[d] = 0.0;
+      return across.norm() > 1e-12 * spin.norm();
+    }
+  };
+  return std::visit(overloaded{
+                        [](const Fixed&) { return false; },
+                        [](const SinusoidalTranslation<Dim>&) { return false; },
+                        [](const VelocityLaw<Dim>& law) { return Dim == 2 && law.angular_velocity; },
+                        [&](const RotationAbout<Dim>& law) { return off(law.angular_velocity); },
+                        [&](const TableMotion<Dim>& table) {
+                          for (const auto& r : table.rotation) {
+                            if constexpr (Dim == 2) {
+                              if (r != 0.0) return true;
+                            } else if (off(Vec<3>(r.vec()))) {
+                              return true;
+                            }
+                          }
+                          return false;
+                        },
+                        [&](const Coupled<Dim>& c) { return c.hinge ? off(c.hinge->axis) : off(c.angular_factor()); },
+                    },
+                    motion);
+}
+
 #define IMPULSE_BODY_FUNCTIONS(Dim)                                                                                    \
   template struct Body<Dim>;                                                                                           \
   template Body<Dim> make_body(const BodySpec<Dim>&, double, std::int64_t);                                            \
   template BodyState<Dim> prescribed_state(const Body<Dim>&, double, double);                                          \
   template BodyState<Dim> predicted_coupled_state(const Body<Dim>&, const Vec<Dim>&, double);                          \
   template void apply_stop_condition(Body<Dim>&, double);                                                              \
+  template bool turns_off_axis<Dim>(const Motion<Dim>&, int);                                                          \
   template int body_of(std::span<const Body<Dim>>, std::int64_t);                                                      \
   template void place_body_particles(std::span<const Body<Dim>>, std::span<const std::int64_t>, std::span<const Kind>, \
                                      std::span<Vec<Dim>>, std::span<Vec<Dim>>);                                        \

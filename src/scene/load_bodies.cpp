@@ -366,51 +366,13 @@ BodyLoadsOutput read_loads(JsonObject& o, const Shape<2>& shape, const Settings<
   return loads;
 }
 
-template <class... Fs>
-struct overloaded : Fs... {
-  using Fs::operator()...;
-};
-
-// Whether a body's motion may turn it about an axis other than axis d (2D: every turn, about z,
-// is off the plane's axes).
-template <int Dim>
-bool turns_off_axis(const bodies::Motion<Dim>& motion, int d) {
-  const auto off = [d](const bodies::Spin<Dim>& spin) {
-    if constexpr (Dim == 2) {
-      return spin != 0.0;
-    } else {
-      Vec<3> across = spin;
-      across[d] = 0.0;
-      return across.norm() > 1e-12 * spin.norm();
-    }
-  };
-  return std::visit(
-      overloaded{
-          [](const bodies::Fixed&) { return false; },
-          [](const bodies::SinusoidalTranslation<Dim>&) { return false; },
-          [](const bodies::VelocityLaw<Dim>& law) { return Dim == 2 && law.angular_velocity; },
-          [&](const bodies::RotationAbout<Dim>& law) { return off(law.angular_velocity); },
-          [&](const bodies::TableMotion<Dim>& table) {
-            for (const auto& r : table.rotation) {
-              if constexpr (Dim == 2) {
-                if (r != 0.0) return true;
-              } else if (off(Vec<3>(r.vec()))) {
-                return true;
-              }
-            }
-            return false;
-          },
-          [&](const bodies::Coupled<Dim>& c) { return c.hinge ? off(c.hinge->axis) : off(c.angular_factor()); },
-      },
-      motion);
-}
-
 // A body in a periodic domain: its particles are wrapped into the period, so along a periodic
 // axis it may be at most one period long (check_extent keeps it inside the domain), and one
 // that spans the period (an infinite prism, as in a slab) may only turn about that axis: turned
 // about another, its ends would cross its own images.
 template <int Dim>
 void check_periodic_extent(JsonObject& o, const Settings<Dim>& s, const bodies::BodySpec<Dim>& body) {
+  if (std::find(s.periodic.begin(), s.periodic.end(), true) == s.periodic.end()) return;
   std::vector<Vec<Dim>> points;
   if constexpr (Dim == 2)
     points = bodies::outline(body.shape, s.particle_spacing);
@@ -421,7 +383,7 @@ void check_periodic_extent(JsonObject& o, const Settings<Dim>& s, const bodies::
     double low = points.front()[d], high = low;
     for (const auto& x : points) low = std::min(low, x[d]), high = std::max(high, x[d]);
     const double period = s.domain.max[d] - s.domain.min[d];
-    if (high - low > period - s.particle_spacing && turns_off_axis<Dim>(body.motion, d))
+    if (high - low > period - s.particle_spacing && bodies::turns_off_axis<Dim>(body.motion, d))
       throw InputError(s.file, o.path(),
                        std::string("the body spans the period along the periodic axis ") + "xyz"[d] + " (" +
                            std::to_string(high - low) + " m of " + std::to_string(period) +

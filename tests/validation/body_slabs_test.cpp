@@ -17,6 +17,7 @@
 #include "free_surface.hpp"
 #include "impulse/scene/load_scene.hpp"
 #include "impulse/simulation.hpp"
+#include "reference_csv.hpp"
 #include "slab_scene.hpp"
 
 using namespace impulse;
@@ -31,14 +32,7 @@ constexpr int slab_spacings = 12;
 // own impact (the zero crossing, interpolated), recorded every step.
 struct Penetration {
   std::vector<double> time, depth;
-  double at(double t) const {
-    const auto it = std::lower_bound(time.begin(), time.end(), t);
-    if (it == time.begin()) return depth.front();
-    if (it == time.end()) return depth.back();
-    const auto k = static_cast<std::size_t>(it - time.begin());
-    const double w = (t - time[k - 1]) / (time[k] - time[k - 1]);
-    return (1.0 - w) * depth[k - 1] + w * depth[k];
-  }
+  double at(double t) const { return reference::interpolate(time, depth, t); }
 };
 
 template <int Dim>

@@ -31,13 +31,6 @@ std::vector<double> column(const std::map<std::string, std::vector<std::string>>
   return values;
 }
 
-double interpolate(const std::vector<double>& x, const std::vector<double>& y, double at) {
-  if (at <= x.front()) return y.front();
-  for (std::size_t k = 1; k < x.size(); ++k)
-    if (at <= x[k]) return y[k - 1] + (y[k] - y[k - 1]) * (at - x[k - 1]) / (x[k] - x[k - 1]);
-  return y.back();
-}
-
 diagnostics::FluidSampler<2> sampler_of(const Simulation<2>& sim) {
   return diagnostics::FluidSampler(sim.particles(), sim.settings().smoothing_kernel());
 }
@@ -70,7 +63,7 @@ TEST(CylinderEntry, CoupledPenetrationFollowsTheExperiment) {
   ASSERT_GT(impact, 0.0);
   double worst = 0.0;
   for (std::size_t k = 0; k < t_experiment.size(); ++k) {
-    const double ours = interpolate(time, penetration, impact + t_experiment[k]);
+    const double ours = reference::interpolate(time, penetration, impact + t_experiment[k]);
     std::printf("t - t_impact = %.4f s: penetration %.4f m, experiment %.4f m (%+.3f D)\n", t_experiment[k], ours,
                 pen_experiment[k], (ours - pen_experiment[k]) / diameter);
     worst = std::max(worst, std::abs(ours - pen_experiment[k]));

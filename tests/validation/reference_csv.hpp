@@ -30,4 +30,12 @@ inline std::map<std::string, std::vector<std::string>> read_reference_csv(const 
   return columns;
 }
 
+// A series y(x), x increasing, at `at`: linear between entries, its end values beyond them.
+inline double interpolate(const std::vector<double>& x, const std::vector<double>& y, double at) {
+  if (at <= x.front()) return y.front();
+  for (std::size_t k = 1; k < x.size(); ++k)
+    if (at <= x[k]) return y[k - 1] + (y[k] - y[k - 1]) * (at - x[k - 1]) / (x[k] - x[k - 1]);
+  return y.back();
+}
+
 }  // namespace impulse::reference

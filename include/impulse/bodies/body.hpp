@@ -69,6 +69,11 @@ BodyState<Dim> predicted_coupled_state(const Body<Dim>& body, const Vec<Dim>& gr
 template <int Dim>
 void apply_stop_condition(Body<Dim>& body, double t);
 
+// Whether a motion may turn the body about an axis other than axis d (2D: every turn, about z,
+// is off the plane's axes). The loader refuses it for a body spanning a period along d.
+template <int Dim>
+bool turns_off_axis(const Motion<Dim>& motion, int d);
+
 // Index into `bodies` of the body that owns particle `id`, -1 if none.
 template <int Dim>
 int body_of(std::span<const Body<Dim>> bodies, std::int64_t id);
