@@ -108,14 +108,34 @@ std::unique_ptr<btCollisionShape> collision_shape(const Shape<3>& shape, double 
   return nullptr;
 }
 
-// Bullet's contact callback (one per process): for a contact with a static triangle mesh, the
-// normal its internal-edge map gives.
-bool adjust_mesh_contact(btManifoldPoint& point, const btCollisionObjectWrapper* a, int part_a, int index_a,
-                         const btCollisionObjectWrapper* b, int part_b, int index_b) {
-  if (a->getCollisionObject()->getCollisionShape()->getShapeType() == TRIANGLE_MESH_SHAPE_PROXYTYPE)
+bool is_mesh(const btCollisionObjectWrapper* w) {
+  return w->getCollisionObject()->getCollisionShape()->getShapeType() == TRIANGLE_MESH_SHAPE_PROXYTYPE;
+}
+
+// Whether a contact's normal impulse can move an object: a dynamic body with some of the normal
+// along a direction it may move in, or some of the normal's torque about an axis it may turn about.
+bool moved_by(const btCollisionObject* object, const btVector3& at, const btVector3& normal) {
+  const btRigidBody* body = btRigidBody::upcast(object);
+  if (body == nullptr || body->getInvMass() == 0.0) return false;
+  const btVector3 arm = at - body->getCenterOfMassPosition();
+  return (normal * body->getLinearFactor()).length() > 1e-9 ||
+         (arm.cross(normal) * body->getAngularFactor()).length() > 1e-9 * arm.length();
+}
+
+// Bullet's contact callback (one per process). A contact with a static triangle mesh takes the
+// normal its internal-edge map gives. A contact whose normal impulse can move neither object (a
+// body held to the x-y plane against a side wall it spans) carries no friction: Bullet sizes the
+// normal impulse as if the body could give way along the normal, so the pair would press ever
+// harder and its friction hold the body in the directions it is free to move in.
+bool adjust_contact(btManifoldPoint& point, const btCollisionObjectWrapper* a, int part_a, int index_a,
+                    const btCollisionObjectWrapper* b, int part_b, int index_b) {
+  if (is_mesh(a))
     btAdjustInternalEdgeContacts(point, a, b, part_a, index_a);
-  else
+  else if (is_mesh(b))
     btAdjustInternalEdgeContacts(point, b, a, part_b, index_b);
+  if (!moved_by(a->getCollisionObject(), point.getPositionWorldOnA(), point.m_normalWorldOnB) &&
+      !moved_by(b->getCollisionObject(), point.getPositionWorldOnB(), point.m_normalWorldOnB))
+    point.m_combinedFriction = 0.0;
   return true;
 }
 
@@ -216,7 +236,7 @@ void BulletWorld<Dim>::add_static_mesh(const SurfaceMesh& mesh) {
   info.m_restitution = 0.0;
   auto body = std::make_unique<btRigidBody>(info);
   body->setCollisionFlags(body->getCollisionFlags() | btCollisionObject::CF_CUSTOM_MATERIAL_CALLBACK);
-  gContactAddedCallback = adjust_mesh_contact;
+  gContactAddedCallback = adjust_contact;
   impl_->world.addRigidBody(body.get());
   impl_->edge_maps.push_back(std::move(edges));
   impl_->meshes.push_back(std::move(triangles));
@@ -237,6 +257,8 @@ int BulletWorld<Dim>::add_body(const Shape<Dim>& shape, const BodyState<Dim>& st
   body->setLinearFactor(bt<Dim>(properties.linear_factor()));
   body->setAngularFactor(bt_spin(properties.angular_factor()));
   body->setActivationState(DISABLE_DEACTIVATION);  // a resting body must still feel the fluid
+  body->setCollisionFlags(body->getCollisionFlags() | btCollisionObject::CF_CUSTOM_MATERIAL_CALLBACK);
+  gContactAddedCallback = adjust_contact;
   body->setLinearVelocity(bt<Dim>(state.velocity));
   body->setAngularVelocity(bt_spin(state.angular_velocity));
   impl_->world.addRigidBody(body.get());

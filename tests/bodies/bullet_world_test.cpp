@@ -240,12 +240,17 @@ TEST(BulletWorld3d, BoxSpanningAPeriodicSlabRestsOnTheFloor) {
 
 // The 2D slope test in 3D with meshes: a block given as a mesh (its convex hull in Bullet) on a
 // slope given as a static triangle mesh slides with a = g (sin theta - mu cos theta), its
-// contact surface (the offset, on the hull and on the triangles) on the slope's.
-TEST(BulletWorld3d, MeshBlockOnMeshSlopeSlidesWithCoulombFriction) {
+// contact surface (the offset, on the hull and on the triangles) on the slope's. Between side
+// walls that it spans (a landslide across a flume), held to the x-y plane without turning, it
+// slides the same: the walls' contacts, along z, can push it nowhere, so they add no friction.
+void mesh_block_slides_on_mesh_slope(bool between_side_walls) {
   const double g = 9.81, mu = 0.3, theta = pi / 4.0, dt = 1e-3, offset = 0.005, height = 0.05;
   BulletWorld<3> world(Vec<3>(0.0, -g, 0.0), 1e-3, offset);
   // The solid below y = 2 - x, 2 m deep along z.
   world.add_static_mesh(geometry::prism_mesh(slope_section, -1.0, 1.0));
+  if (between_side_walls)  // faces at z = -0.1 and 0.1 m, the block's: their contact surfaces overlap by 2 offsets
+    for (const double side : {-1.0, 1.0})
+      world.add_static_box(Vec<3>(0.5, 1.5, side * 0.15), 0.0, Vec<3>(2.0, 2.0, 0.05));
   const Vec<3> normal(std::sin(theta), std::cos(theta), 0.0), down(std::cos(theta), -std::sin(theta), 0.0);
   const Vec<3> on_slope(0.5, 1.5, 0.0), centre = on_slope + (0.5 * height + 2.0 * offset) * normal;
   // A 0.2 x 0.05 x 0.2 m block turned to lie on the slope.
@@ -261,15 +266,20 @@ TEST(BulletWorld3d, MeshBlockOnMeshSlopeSlidesWithCoulombFriction) {
   Coupled<3> c = properties_3d(2.0, Vec<3>::Constant(2.0 * 0.01));
   c.friction = mu;
   c.rotation = false;
+  if (between_side_walls) c.constraint = Constraint::xy_plane;
   const int body = world.add_body(shape, start, c);
   EXPECT_LT(world.deepest_overlap(body), 1e-6);
   const double acceleration = sliding_acceleration(world, body, down, dt);
   const double expected = g * (std::sin(theta) - mu * std::cos(theta));
-  std::printf("mesh on mesh slope: a = %.6f m/s^2, g (sin - mu cos) = %.6f m/s^2\n", acceleration, expected);
+  std::printf("mesh on mesh slope%s: a = %.6f m/s^2, g (sin - mu cos) = %.6f m/s^2\n",
+              between_side_walls ? " between side walls" : "", acceleration, expected);
   EXPECT_NEAR(acceleration / expected, 1.0, 0.01);
   EXPECT_NEAR((world.state(body).centre - on_slope).dot(normal), 0.5 * height + 2.0 * offset, 2e-3);
   EXPECT_NEAR(world.state(body).centre.z(), 0.0, 1e-9);
 }
+
+TEST(BulletWorld3d, MeshBlockOnMeshSlopeSlidesWithCoulombFriction) { mesh_block_slides_on_mesh_slope(false); }
+TEST(BulletWorld3d, MeshBlockAcrossAFlumeSlidesAsWithoutSideWalls) { mesh_block_slides_on_mesh_slope(true); }
 
 // A slider along a direction d: under gravity alone the body moves along d with a = g . d (the
 // joint's constraint force takes the rest), by semi-implicit Euler, and does not turn.
