@@ -16,6 +16,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <fstream>
 #include <map>
 #include <stdexcept>
@@ -39,7 +40,9 @@ void for_each_tetrahedron(const SurfaceMesh& mesh, Visit&& visit) {
 }
 
 std::string point_text(const Vec<3>& x) {
-  return "(" + std::to_string(x.x()) + ", " + std::to_string(x.y()) + ", " + std::to_string(x.z()) + ")";
+  char text[96];
+  std::snprintf(text, sizeof text, "(%f, %f, %f)", x.x(), x.y(), x.z());
+  return text;
 }
 
 }  // namespace
