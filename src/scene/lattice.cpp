@@ -143,6 +143,63 @@ void add_block_points(const Box<Dim>& block, int layers, double dp, std::vector<
 
 // visit(region, p) for each point fluid_points keeps, in its order (x fastest, the last axis
 // slowest), until visit returns false.
+// Whether x lies inside a wall's solid (a block; in 3D also a closed surface).
+template <int Dim>
+bool inside_a_wall(const Settings<Dim>& s, const Vec<Dim>& x) {
+  for (const auto& wall : s.walls) {
+    if (wall.block && wall.block->contains(x)) return true;
+    if constexpr (Dim == 3)
+      if (wall.solid && wall.solid->contains(x)) return true;
+  }
+  return false;
+}
+
+// A closed surface's layers lie within `layers` dp of its whole surface, also behind faces that
+// rest on other walls (a slope's base on a tank's floor), where no fluid comes. Kept: the points
+// within (layers + 1) dp of a lattice point of the domain outside every wall (where fluid can
+// be). A point within `layers` dp of a face open to the fluid is kept, since the lattice has
+// such a point within about dp beyond each point of the face.
+std::vector<Vec<3>> reachable_by_fluid(const Settings<3>& s, const std::vector<Vec<3>>& points, int layers) {
+  using Index = std::array<long long, 3>;
+  const double dp = s.particle_spacing;
+  const Vec<3> origin = s.domain.min;
+  Index count{};  // lattice points of the domain along each axis
+  for (int d = 0; d < 3; ++d)
+    count[d] = static_cast<long long>(std::floor((s.domain.max[d] - origin[d]) / dp - 0.5 + 1e-9)) + 1;
+  std::unordered_map<long long, bool> open;  // by the point's place in the domain's lattice
+  auto is_open = [&](Index i) {
+    for (int d = 0; d < 3; ++d) {
+      if (s.periodic[d]) i[d] = ((i[d] % count[d]) + count[d]) % count[d];
+      if (i[d] < 0 || i[d] >= count[d]) return false;
+    }
+    const auto [it, added] = open.try_emplace(i[0] + count[0] * (i[1] + count[1] * i[2]), false);
+    if (added) {
+      Vec<3> x;
+      for (int d = 0; d < 3; ++d) x[d] = origin[d] + (static_cast<double>(i[d]) + 0.5) * dp;
+      it->second = !inside_a_wall(s, x);
+    }
+    return it->second;
+  };
+  const long long reach = layers + 1;  // in spacings
+  std::vector<Vec<3>> kept;
+  for (const auto& x : points) {
+    Index centre, first, last;
+    for (int d = 0; d < 3; ++d) {
+      centre[d] = std::llround((x[d] - origin[d]) / dp - 0.5);
+      first[d] = centre[d] - reach, last[d] = centre[d] + reach;
+    }
+    Index i = first;
+    bool reached = false;
+    do {
+      long long r2 = 0;
+      for (int d = 0; d < 3; ++d) r2 += (i[d] - centre[d]) * (i[d] - centre[d]);
+      reached = r2 <= reach * reach && is_open(i);
+    } while (!reached && next_index(i, first, last));
+    if (reached) kept.push_back(x);
+  }
+  return kept;
+}
+
 template <int Dim, class Visit>
 void for_each_fluid_point(const Settings<Dim>& s, const std::vector<Vec<Dim>>& walls, Visit&& visit) {
   const double dp = s.particle_spacing;
@@ -202,11 +259,7 @@ void for_each_fluid_point(const Settings<Dim>& s, const std::vector<Vec<Dim>>& w
         if (keep && !region.polygon.empty()) keep = point_in_polygon(p, region.polygon);
       if constexpr (Dim == 3)
         if (keep && region.surface) keep = region.surface->contains(p);
-      keep = keep && taken.insert(key).second && !near_wall.any_within(p, 0.5 * dp);
-      for (const auto& wall : s.walls) {
-        keep = keep && !(wall.block && wall.block->contains(p));
-        if constexpr (Dim == 3) keep = keep && !(wall.solid && wall.solid->contains(p));
-      }
+      keep = keep && taken.insert(key).second && !near_wall.any_within(p, 0.5 * dp) && !inside_a_wall(s, p);
       for (const auto& body : s.bodies) keep = keep && !bodies::contains(body.shape, p);
       if (keep && !visit(region, p)) return;
     } while (next_index(index, first, last));
@@ -236,7 +289,8 @@ std::vector<Vec<Dim>> wall_points(const Settings<Dim>& s) {
     if (wall.block) add_block_points<Dim>(*wall.block, wall.layers, dp, candidates);
     if constexpr (Dim == 3)
       if (wall.solid) {  // on the fluid's lattice
-        const auto layers = wall.solid->lattice_points_within(s.domain.min, dp, wall.layers * dp);
+        const auto layers =
+            reachable_by_fluid(s, wall.solid->lattice_points_within(s.domain.min, dp, wall.layers * dp), wall.layers);
         candidates.insert(candidates.end(), layers.begin(), layers.end());
       }
     if constexpr (Dim == 2)

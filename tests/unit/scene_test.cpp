@@ -372,6 +372,41 @@ TEST(Scene3d, StlWallAndFluidMakeTheBuiltInBoxesPoints) {
   EXPECT_EQ(sorted(from_stl), sorted(scene::fluid_points(water_box, scene::wall_points(water_box)).position));
 }
 
+// An STL wall's layers only where fluid can come: a block 15 x 10 x 10 cells in the tank's corner,
+// resting on the floor, against the wall at x = 0 and across the tank in z, is open to the fluid
+// only through its top and its side at x = 0.3 m. Its layers (within 2 dp of its surface) are kept
+// where they lie within 3 cells of the open space: counted along the axes (the open space's
+// nearest point is straight above or beside), the points 3 or fewer rows below the top or inside
+// the open side. The others lie behind its base and its faces against the tank, and every one of
+// them is more than the 2 layers' depth from every fluid point.
+TEST(Scene3d, StlWallKeepsOnlyTheLayersFluidCanReach) {
+  const double dp = 0.02;
+  json scene = minimal_scene_3d();
+  const auto tank = scene::wall_points(parse_scene<3>(scene, "test.json"));
+  scene["walls"].push_back(
+      {{"stl", stl_file("corner_block.stl", test_stl::box_mesh(Vec<3>(0.0, 0.0, 0.0), Vec<3>(0.3, 0.2, 0.2)))},
+       {"layers", 2}});
+  const auto s = parse_scene<3>(scene, "test.json");
+  const auto walls = scene::wall_points(s);
+  std::vector<Vec<3>> expected, behind;
+  for (int i = 0; i < 15; ++i)
+    for (int j = 0; j < 10; ++j)
+      for (int k = 0; k < 10; ++k) {
+        const bool layer = i < 2 || i >= 13 || j < 2 || j >= 8 || k < 2 || k >= 8;
+        const Vec<3> x = dp * (Vec<3>(i, j, k) + Vec<3>::Constant(0.5));
+        if (layer) (j >= 7 || i >= 12 ? expected : behind).push_back(x);
+      }
+  ASSERT_EQ(walls.size(), tank.size() + expected.size());
+  const std::vector<Vec<3>> block(walls.begin() + static_cast<std::ptrdiff_t>(tank.size()), walls.end());
+  const auto a = sorted(block), b = sorted(expected);
+  for (std::size_t n = 0; n < a.size(); ++n) ASSERT_LT((a[n] - b[n]).norm(), 1e-12) << b[n].transpose();
+  const auto fluid = scene::fluid_points(s, walls).position;
+  ASSERT_FALSE(fluid.empty());
+  ASSERT_FALSE(behind.empty());
+  for (const auto& x : behind)
+    for (const auto& f : fluid) ASSERT_GT((x - f).norm(), 2.0 * dp) << x.transpose();
+}
+
 // A prism (a 2D polygon extruded along z) is the same closed surface as its STL file: as a fluid
 // region the box's points; a self-intersecting polygon is refused.
 TEST(Scene3d, PrismsAreClosedSurfacesToo) {
