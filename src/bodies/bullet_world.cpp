@@ -108,6 +108,7 @@ std::unique_ptr<btCollisionShape> collision_shape(const Shape<3>& shape, double 
   return nullptr;
 }
 
+// Whether the object is a static triangle mesh (an STL wall).
 bool is_mesh(const btCollisionObjectWrapper* w) {
   return w->getCollisionObject()->getCollisionShape()->getShapeType() == TRIANGLE_MESH_SHAPE_PROXYTYPE;
 }

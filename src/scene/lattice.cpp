@@ -141,8 +141,6 @@ void add_block_points(const Box<Dim>& block, int layers, double dp, std::vector<
   } while (next_index(i, decltype(i){}, last));
 }
 
-// visit(region, p) for each point fluid_points keeps, in its order (x fastest, the last axis
-// slowest), until visit returns false.
 // Whether x lies inside a wall's solid (a block; in 3D also a closed surface).
 template <int Dim>
 bool inside_a_wall(const Settings<Dim>& s, const Vec<Dim>& x) {
@@ -200,6 +198,8 @@ std::vector<Vec<3>> reachable_by_fluid(const Settings<3>& s, const std::vector<V
   return kept;
 }
 
+// visit(region, p) for each point fluid_points keeps, in its order (x fastest, the last axis
+// slowest), until visit returns false.
 template <int Dim, class Visit>
 void for_each_fluid_point(const Settings<Dim>& s, const std::vector<Vec<Dim>>& walls, Visit&& visit) {
   const double dp = s.particle_spacing;
