@@ -192,6 +192,7 @@ template <int Dim>
 BulletWorld<Dim>::BulletWorld(const Vec<Dim>& gravity, double margin, double contact_offset)
     : impl_(std::make_unique<Impl>()) {
   impl_->world.setGravity(bt<Dim>(gravity));
+  gContactAddedCallback = adjust_contact;
   impl_->margin = margin;
   impl_->offset = contact_offset;
 }
@@ -236,8 +237,6 @@ void BulletWorld<Dim>::add_static_mesh(const SurfaceMesh& mesh) {
   info.m_friction = 1.0;
   info.m_restitution = 0.0;
   auto body = std::make_unique<btRigidBody>(info);
-  body->setCollisionFlags(body->getCollisionFlags() | btCollisionObject::CF_CUSTOM_MATERIAL_CALLBACK);
-  gContactAddedCallback = adjust_contact;
   impl_->world.addRigidBody(body.get());
   impl_->edge_maps.push_back(std::move(edges));
   impl_->meshes.push_back(std::move(triangles));
@@ -258,8 +257,9 @@ int BulletWorld<Dim>::add_body(const Shape<Dim>& shape, const BodyState<Dim>& st
   body->setLinearFactor(bt<Dim>(properties.linear_factor()));
   body->setAngularFactor(bt_spin(properties.angular_factor()));
   body->setActivationState(DISABLE_DEACTIVATION);  // a resting body must still feel the fluid
+  // Every contact has a body on one side (static objects do not collide), so the flag on the
+  // bodies brings every contact, the static meshes' too, to adjust_contact.
   body->setCollisionFlags(body->getCollisionFlags() | btCollisionObject::CF_CUSTOM_MATERIAL_CALLBACK);
-  gContactAddedCallback = adjust_contact;
   body->setLinearVelocity(bt<Dim>(state.velocity));
   body->setAngularVelocity(bt_spin(state.angular_velocity));
   impl_->world.addRigidBody(body.get());
