@@ -10,7 +10,8 @@ CASE is one of
              the sensors' C_p (bodies/cylinder_pressure.csv), raw
   wedge      scenes/wedge_slamming_2d.json: C_p along the wedge (bodies/wedge_pressure.csv) in the similarity
              coordinate (distance from the apex along the face) / (V t), averaged over 0.03-0.05 s, beside
-             the similarity solution's peak (C_p = 6.927 at 2.849 V t from the apex; Zhao & Faltinsen 1993);
+             the similarity solution's C_p (tests/data/slamming_wedge_similarity_cp.csv) and its peak (C_p = 6.927
+             at 2.849 V t from the apex; Zhao & Faltinsen 1993), the RMS difference over the wetted length;
              the vertical force F / (rho V^3 t) beside the similarity solution's 13.83 and Wagner's 23.25
              (averaged over 0.03-0.05 s, and as the slope of a line fitted over 0.02-0.06 s)
   wedge_drop scenes/wedge_drop_2d.json: the free-falling wedge's downward velocity and vertical force per
@@ -48,6 +49,8 @@ SIMILARITY_PEAK_CP = 6.927  # tests/data/slamming_wedge_similarity.md
 SIMILARITY_PEAK_AT = (1.0 + 0.4243) / math.sin(DEADRISE)  # V t from the apex along the face
 SIMILARITY_FORCE = 13.83  # F / (rho V^3 t), both faces
 WAGNER_WEDGE_FORCE = math.pi ** 3 / (4.0 * math.tan(DEADRISE) ** 2)  # F / (rho V^3 t), both faces
+SIMILARITY_PROFILE = "slamming_wedge_similarity_cp.csv"  # C_p along the face, tests/data/slamming_wedge_similarity.md
+SIMILARITY_SPRAY_ROOT = 3.06  # V t from the apex along the face: the end of the wetted length, the same file
 
 
 def campbell_weynberg(s_over_d):
@@ -127,9 +130,26 @@ def wedge_force_fit(body):
     return float(slope / SPEED), float(-intercept / slope)
 
 
+def similarity_profile():
+    """The similarity solution's C_p against the distance from the apex along the face over V t, from the
+    apex to the spray root (tests/data/slamming_wedge_similarity_cp.csv)."""
+    reference = compare_cases.reference(SIMILARITY_PROFILE)
+    return reference["s_over_Vt"], reference["cp"]
+
+
+def profile_rms(xi, profile):
+    """RMS of (run - similarity solution) over the wetted length (apex to the spray root), at the
+    reference's points."""
+    s, cp = similarity_profile()
+    s, cp = s[s <= SIMILARITY_SPRAY_ROOT], cp[s <= SIMILARITY_SPRAY_ROOT]
+    return float(np.sqrt(np.mean((np.interp(s, xi, profile) - cp) ** 2)))
+
+
 def compare_wedge(runs):
     fig, (ax, axf) = plt.subplots(1, 2, figsize=(12, 4.5))
     ax.plot([SIMILARITY_PEAK_AT], [SIMILARITY_PEAK_CP], "k*", ms=10, label="similarity solution's peak")
+    s, cp = similarity_profile()
+    ax.plot(s, cp, "k-", lw=1, label="similarity solution")
     lines = []
     for label, run in runs:
         xi, profile, force, body = wedge_measures(run)
@@ -140,7 +160,9 @@ def compare_wedge(runs):
                      f"a line's slope over 0.02-0.06 s {slope:.2f} ({100.0 * (slope / SIMILARITY_FORCE - 1.0):+.1f} %) "
                      f"from t0 = {1e3 * onset:.1f} ms; peak "
                      f"C_p {profile[k]:.2f} ({100.0 * (profile[k] / SIMILARITY_PEAK_CP - 1.0):+.0f} %) at {xi[k]:.2f} V t "
-                     f"along the face (the similarity solution: {SIMILARITY_PEAK_CP} at {SIMILARITY_PEAK_AT:.3f})")
+                     f"along the face (the similarity solution: {SIMILARITY_PEAK_CP} at {SIMILARITY_PEAK_AT:.3f}); "
+                     f"RMS C_p - similarity solution over the wetted length {profile_rms(xi, profile):.3f} "
+                     f"({100.0 * profile_rms(xi, profile) / SIMILARITY_PEAK_CP:.1f} % of the peak)")
         axf.plot(body["time_s"], body["force_coefficient_y"] * WEDGE_BREADTH / 2.0 / SPEED, lw=0.8, label=label)
     t = np.linspace(0.0, 0.06, 50)
     axf.plot(t, WAGNER_WEDGE_FORCE * SPEED * t, "k:", lw=1, label=f"Wagner, {WAGNER_WEDGE_FORCE:.2f} ρ V³ t")
