@@ -132,7 +132,7 @@ def wedge_force_fit(body):
 
 def similarity_profile():
     """The similarity solution's C_p against the distance from the apex along the face over V t, from the
-    apex to the spray root (tests/data/slamming_wedge_similarity_cp.csv)."""
+    apex to the jet's cut (tests/data/slamming_wedge_similarity_cp.csv)."""
     reference = compare_cases.reference(SIMILARITY_PROFILE)
     return reference["s_over_Vt"], reference["cp"]
 
@@ -154,6 +154,7 @@ def compare_wedge(runs):
     for label, run in runs:
         xi, profile, force, body = wedge_measures(run)
         k = int(np.argmax(profile))
+        rms = profile_rms(xi, profile)
         ax.plot(xi, profile, lw=0.8, label=label)
         slope, onset = wedge_force_fit(body)
         lines.append(f"- {label}: F / (ρ V³ t) {force:.2f} ({100.0 * (force / SIMILARITY_FORCE - 1.0):+.1f} %), "
@@ -161,8 +162,8 @@ def compare_wedge(runs):
                      f"from t0 = {1e3 * onset:.1f} ms; peak "
                      f"C_p {profile[k]:.2f} ({100.0 * (profile[k] / SIMILARITY_PEAK_CP - 1.0):+.0f} %) at {xi[k]:.2f} V t "
                      f"along the face (the similarity solution: {SIMILARITY_PEAK_CP} at {SIMILARITY_PEAK_AT:.3f}); "
-                     f"RMS C_p - similarity solution over the wetted length {profile_rms(xi, profile):.3f} "
-                     f"({100.0 * profile_rms(xi, profile) / SIMILARITY_PEAK_CP:.1f} % of the peak)")
+                     f"RMS C_p - similarity solution over the wetted length {rms:.3f} "
+                     f"({100.0 * rms / SIMILARITY_PEAK_CP:.1f} % of the peak)")
         axf.plot(body["time_s"], body["force_coefficient_y"] * WEDGE_BREADTH / 2.0 / SPEED, lw=0.8, label=label)
     t = np.linspace(0.0, 0.06, 50)
     axf.plot(t, WAGNER_WEDGE_FORCE * SPEED * t, "k:", lw=1, label=f"Wagner, {WAGNER_WEDGE_FORCE:.2f} ρ V³ t")
