@@ -10,7 +10,10 @@ endif()
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 option(IMPULSE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer (for the unit tests)" OFF)
 if(IMPULSE_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # -O1 with line tables only (-g1), as AddressSanitizer's documentation advises: at -O2 -g each
+  # instrumented vector pass takes several minutes to compile.
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined -O1 -g1)
+  add_compile_definitions(IMPULSE_VECTOR_AVX2_ONLY)  # src/fluid/vector_targets.hpp
   add_link_options(-fsanitize=address,undefined)
 endif()
 option(IMPULSE_NATIVE "Optimise for the build machine's CPU (-march=native); binaries are then not portable" OFF)

@@ -1,12 +1,35 @@
 # Unit tests (label unit, seconds) and physics validation (label validation, minutes).
+#
+# Validation runs of a minute or more on 2 cores are left out of the default ctest run: LONG names
+# them (a gtest filter, or * for the whole executable); they are registered with the labels
+# validation and long, as <name>_long where the executable also has short tests, and they run only in
+# a build configured with -DIMPULSE_LONG_TESTS=ON (`ctest --test-dir build -L long`). Otherwise
+# ctest lists them as disabled.
+option(IMPULSE_LONG_TESTS "Run the long validation tests (label long) with ctest" OFF)
 function(impulse_test name label)
-  add_executable(${name} ${ARGN})
+  cmake_parse_arguments(PARSE_ARGV 2 arg "" "LONG" "")
+  add_executable(${name} ${arg_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE impulse GTest::gtest_main impulse_warnings)
   target_compile_definitions(${name} PRIVATE
     IMPULSE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" IMPULSE_BINARY_DIR="${PROJECT_BINARY_DIR}")
-  add_test(NAME ${name} COMMAND ${name})
-  set_tests_properties(${name} PROPERTIES LABELS ${label})
   set_property(GLOBAL APPEND PROPERTY impulse_${label}_tests ${name})
+  if(NOT arg_LONG)
+    add_test(NAME ${name} COMMAND ${name})
+    set_tests_properties(${name} PROPERTIES LABELS ${label})
+    return()
+  endif()
+  if(arg_LONG STREQUAL "*")
+    set(long_name ${name})
+  else()
+    set(long_name ${name}_long)
+    add_test(NAME ${name} COMMAND ${name} --gtest_filter=-${arg_LONG})
+    set_tests_properties(${name} PROPERTIES LABELS ${label})
+  endif()
+  add_test(NAME ${long_name} COMMAND ${name} --gtest_filter=${arg_LONG})
+  set_tests_properties(${long_name} PROPERTIES LABELS "${label};long")
+  if(NOT IMPULSE_LONG_TESTS)
+    set_tests_properties(${long_name} PROPERTIES DISABLED TRUE)
+  endif()
 endfunction()
 
 impulse_test(kernels_test unit unit/kernels_test.cpp)
@@ -77,14 +100,16 @@ impulse_test(solid_test unit bodies/solid_test.cpp)
 impulse_test(closed_surface_test unit geometry/closed_surface_test.cpp)
 impulse_test(coupling_test unit bodies/coupling_test.cpp)
 impulse_test(motion_test unit bodies/motion_test.cpp)
-impulse_test(floating_bodies_test validation validation/floating_bodies_test.cpp)
-impulse_test(floating_bodies_3d_test validation validation/floating_bodies_3d_test.cpp)
-impulse_test(sliding_wedge_3d_test validation validation/sliding_wedge_3d_test.cpp)
-impulse_test(body_slabs_test validation validation/body_slabs_test.cpp)
+impulse_test(floating_bodies_test validation validation/floating_bodies_test.cpp
+  LONG FloatingBodies.BoxesSettleToTheArchimedesDraft:FloatingBodies.BoxesSettleToTheArchimedesDraftWithExtrapolatedPressure)
+impulse_test(floating_bodies_3d_test validation validation/floating_bodies_3d_test.cpp LONG *)
+impulse_test(sliding_wedge_3d_test validation validation/sliding_wedge_3d_test.cpp LONG *)
+impulse_test(body_slabs_test validation validation/body_slabs_test.cpp LONG BodySlabs.FloatingBoxesGiveTheTwoDimensionalDrafts)
 impulse_test(hinged_flap_test validation validation/hinged_flap_test.cpp)
 impulse_test(fluid_sampler_test unit diagnostics/fluid_sampler_test.cpp)
 impulse_test(impulsive_waves_test validation validation/impulsive_waves_test.cpp)
-impulse_test(slamming_test validation validation/slamming_test.cpp)
+impulse_test(slamming_test validation validation/slamming_test.cpp
+  LONG WedgeSlamming.ForceAndPressureConvergeTowardTheSimilaritySolution)
 
 # The tests step their simulations themselves, without the program's thread governor
 # (thread_governor.hpp), so their threads wait with a bounded spin (about 20 us here) instead of

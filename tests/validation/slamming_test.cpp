@@ -119,7 +119,7 @@ WedgeAtConstantSpeed run_wedge_at_constant_speed(double particle_spacing) {
 // place, 2.849 V t from the apex, within one sensor spacing (5 mm, 0.167 V t at the window's start) and the profile
 // grid's 0.05. At the coarser one the kernel's reach (2h = 14 mm, 0.28-0.47 V t in the window) is wider than that
 // bound, and the peak is only printed.
-TEST(WedgeSlamming, DISABLED_ForceAndPressureConvergeTowardTheSimilaritySolution) {
+TEST(WedgeSlamming, ForceAndPressureConvergeTowardTheSimilaritySolution) {
   const double similarity_force = 13.83, fit_error = 0.019, wagner = std::pow(M_PI, 3) / (4.0 / 3.0);
   const double peak_at = (1.0 + 0.4243) / 0.5, place_bound = 0.005 / 0.03 + 0.05;
   const auto similarity =
